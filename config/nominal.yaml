@@ -79,7 +79,7 @@ actuators:
       torque_scale_sigma: 0.01
 
 sensors:                  # thesis §3.3.5; models and nominal values in docs/sensors.md
-  enabled: true           # logged to sensors.csv; the flight software still navigates on `ideal`
+  enabled: true           # logged to sensors.csv; the flight software navigates on them (gnc.navigation: filter)
   errors: true            # false: the same sensors without errors or delays
   # Per sensor (gps, imu, star_tracker, radio_finder, lidar, camera), all
   # optional: rate_hz, phase_s, delay_s, the model parameters listed in
@@ -103,7 +103,7 @@ safety:                   # truth-side limits that end a run
   corridor_radius_m: 0.5
 
 gnc:
-  navigation: ideal       # the thesis' ideal case: exact relative state and attitude
+  navigation: filter      # ideal: the thesis' ideal case (exact relative state and attitude)
   guidance_frame: curvilinear   # transfers and holds; rectilinear: the plain Hill frame
   control_rate_hz: 10.0
   pwm:

@@ -41,7 +41,7 @@ void print_summary(const rvd::RunResult& r, const std::string& dir) {
 int make_plots(const std::string& dir) {
   const char* env = std::getenv("RVDSIM_TOOLS_DIR");
   const std::string tools = env ? env : RVDSIM_DEFAULT_TOOLS_DIR;
-  for (const char* name : {"plot_run.py", "plot_sensors.py"}) {
+  for (const char* name : {"plot_run.py", "plot_sensors.py", "plot_nav.py"}) {
     const std::string script = tools + "/" + name;
     if (!std::filesystem::exists(script)) {
       std::fprintf(stderr, "rvdsim: plot tool not found at %s (set RVDSIM_TOOLS_DIR)\n",

@@ -31,6 +31,15 @@ EarthRotation earth_rotation_at(const Epoch& epoch) {
   return e;
 }
 
+Mat3 CachedEarthRotation::dcm_EN(const Epoch& epoch, double t_s) {
+  if (!have_ || t_s - ref_time_s_ >= refresh_s_ || t_s < ref_time_s_) {
+    ref_dcm_EN_ = dcm_ecef_from_eci(epoch, t_s);
+    ref_time_s_ = t_s;
+    have_ = true;
+  }
+  return dcm_axis_z(kEarthRotationRate_rad_s * (t_s - ref_time_s_)) * ref_dcm_EN_;
+}
+
 Vec6 ecef_state_from_eci(const Mat3& dcm_EN, const Vec3& omega_EN_N, const Vec6& rv_N) {
   const Vec3 r = rv_N.head<3>();
   const Vec3 v = rv_N.tail<3>();

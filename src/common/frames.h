@@ -63,6 +63,24 @@ struct EarthRotation {
 // EarthRotation whose dcm_EN0 is the full ERFA rotation at the epoch.
 EarthRotation earth_rotation_at(const Epoch& epoch);
 
+// dcm_ecef_from_eci for a clock that moves forward: the full ERFA rotation
+// (precession, nutation, Earth rotation angle, polar motion left out as in
+// dcm_ecef_from_eci) once per refresh_s, spun at the Earth's rate about its
+// axis in between. Over 60 s precession and nutation move the pole by
+// ~1e-9 rad (7 mm at GPS orbit radius, 2 mm at LEO), far below any GPS
+// error. A clock that goes back refreshes.
+class CachedEarthRotation {
+ public:
+  explicit CachedEarthRotation(double refresh_s = 60.0) : refresh_s_(refresh_s) {}
+  Mat3 dcm_EN(const Epoch& epoch, double t_s);
+
+ private:
+  double refresh_s_;
+  bool have_ = false;
+  double ref_time_s_ = 0.0;
+  Mat3 ref_dcm_EN_ = Mat3::Identity();
+};
+
 // ECEF position and velocity from ECI ones: r_E = dcm_EN r_N,
 // v_E = dcm_EN (v_N - omega_EN_N x r_N) (thesis Eq. 3.67, 3.69).
 Vec6 ecef_state_from_eci(const Mat3& dcm_EN, const Vec3& omega_EN_N, const Vec6& rv_N);

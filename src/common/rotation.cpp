@@ -21,7 +21,9 @@ Vec3 rotation_vector(const Quat& q_in) {
   return q.vec() * (angle / s);
 }
 
-double rotation_angle(const Quat& q) { return rotation_vector(q).norm(); }
+double rotation_angle(const Quat& q) {
+  return rotation_vector(q).norm();
+}
 
 Mat3 dcm_axis_x(double a) {
   const double c = std::cos(a), s = std::sin(a);
@@ -40,6 +42,14 @@ Mat3 dcm_axis_z(double a) {
   Mat3 m;
   m << c, s, 0, -s, c, 0, 0, 0, 1;
   return m;
+}
+
+Quat quat_from_rotation_vector(const Vec3& phi) {
+  const double angle = phi.norm();
+  // sin(a/2)/a -> 1/2 - a^2/48 for small a (series keeps full precision).
+  const double k = angle < 1e-6 ? 0.5 - angle * angle / 48.0 : std::sin(0.5 * angle) / angle;
+  Quat q(std::cos(0.5 * angle), k * phi.x(), k * phi.y(), k * phi.z());
+  return q.normalized();
 }
 
 }  // namespace rvd

@@ -10,17 +10,27 @@
 
 namespace rvd {
 
-inline Mat3 dcm_from_quat(const Quat& q_AB) { return q_AB.normalized().toRotationMatrix(); }
+inline Mat3 dcm_from_quat(const Quat& q_AB) {
+  return q_AB.normalized().toRotationMatrix();
+}
 
 // Quaternion from scalar-first components.
-inline Quat quat_from_wxyz(double w, double x, double y, double z) { return Quat(w, x, y, z); }
-inline Vec4 quat_to_wxyz(const Quat& q) { return Vec4(q.w(), q.x(), q.y(), q.z()); }
+inline Quat quat_from_wxyz(double w, double x, double y, double z) {
+  return Quat(w, x, y, z);
+}
+inline Vec4 quat_to_wxyz(const Quat& q) {
+  return Vec4(q.w(), q.x(), q.y(), q.z());
+}
 
 // Time derivative of q_NB for body rate omega_BN_B (Eq. 3.41), as 4 components wxyz.
 Vec4 quat_rate_wxyz(const Vec4& q_NB_wxyz, const Vec3& omega_BN_B);
 
 // Rotation vector (axis * angle, |angle| <= pi) of q, picking the short way round.
 Vec3 rotation_vector(const Quat& q);
+
+// Unit quaternion of the rotation vector phi (axis * angle): [cos(|phi|/2),
+// sin(|phi|/2) phi/|phi|], exact for any angle (series below 1e-6 rad).
+Quat quat_from_rotation_vector(const Vec3& phi);
 
 // Principal rotation angle of q in [0, pi].
 double rotation_angle(const Quat& q);

@@ -55,6 +55,7 @@ FlightSoftware::FlightSoftware(const GncParams& params)
       pwm_(params.pwm),
       pwm_period_ticks_(ticks_of(params.pwm.period_s, params.step_s, "pwm.period_s")),
       control_period_ticks_(ticks_of(params.control_period_s, params.step_s, "control period")),
+      navigation_(params.navigation),
       wheel_distribution_(params.vehicle.wheel_axes_B) {
   if (wheel_distribution_.count() > kMaxWheels) {
     throw RuntimeError("gnc: more reaction wheels than the link carries");
@@ -178,26 +179,33 @@ CommandFrame FlightSoftware::step(const SensorFrame& frame) {
   telemetry_.tick = tick;
   const VehicleModel& vehicle = params_.vehicle;
 
-  // Navigation (ideal): take the message when it is valid and fresh; a
-  // repeated counter means nothing new arrived, so propagate instead.
-  const IdealNavMessage& nav = frame.ideal;
-  if (nav.status == SensorStatus::kAcq && (!have_nav_ || nav.counter != last_nav_counter_)) {
-    last_nav_counter_ = nav.counter;
-    have_nav_ = true;
+  // Navigation: the estimates guidance and control work on.
+  Navigation::Inputs nav_in;
+  nav_in.force_B_N = last_force_B_;
+  nav_in.mass_kg = telemetry_.mass_est_kg;
+  nav_in.accel_cmd_H = telemetry_.accel_cmd_H;
+  const NavSolution& nav = navigation_.update(frame, nav_in);
+  const NavStepReport& report = navigation_.last_report();
+  if (report.relative_initialized) event("navigation: relative filter started");
+  if (report.relative_reset) event("navigation: relative filter restarted (measurements gated)");
+  if (report.source_changed) {
+    event(std::string("navigation: relative sensor ") + to_string(nav.relative_source));
+  }
+  const bool have_nav = nav.valid;
+  if (have_nav) {
     w_ = nav.orbit_rate_rad_s;
-    x_est_ = stack(nav.r_CT_H, nav.v_CT_H);
+    x_est_ = nav.x_CT_H;
     q_HB_est_ = nav.q_HB;
     omega_est_ = nav.omega_BN_B;
-  } else if (have_nav_) {
-    x_est_ = cw_propagate(x_est_, w_, params_.step_s, telemetry_.accel_cmd_H);
   }
-  telemetry_.nav_valid = have_nav_;
+  telemetry_.nav = nav;
+  telemetry_.nav_valid = have_nav;
   telemetry_.r_est_H = x_est_.head<3>();
   telemetry_.v_est_H = x_est_.tail<3>();
 
   CommandFrame cmd;
   cmd.tick = tick;
-  if (!have_nav_) return cmd;  // nothing to act on yet
+  if (!have_nav) return cmd;  // nothing to act on yet
 
   // Stored wheel momentum in body axes, H = Z h (thesis Eq. 3.66).
   const int n_wheels = wheel_distribution_.count();
@@ -280,8 +288,11 @@ CommandFrame FlightSoftware::step(const SensorFrame& frame) {
 
   // The flight software keeps its own mass estimate from the valve times.
   double flow = 0.0;
+  last_force_B_.setZero();
   for (int i = 0; i < kThrusterCount; ++i) {
-    if (cmd.valve_open[i]) flow += vehicle.thrusters.thrust_N / (vehicle.isp_s * kStandardGravity);
+    if (!cmd.valve_open[i]) continue;
+    flow += vehicle.thrusters.thrust_N / (vehicle.isp_s * kStandardGravity);
+    last_force_B_ += vehicle.thrusters.direction_B[i] * vehicle.thrusters.thrust_N;
   }
   telemetry_.mass_est_kg -= flow * params_.step_s;
   return cmd;

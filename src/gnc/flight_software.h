@@ -1,4 +1,4 @@
-// The flight software: navigation (ideal in this cut), flight manager through
+// The flight software: navigation (ideal or filters), flight manager through
 // the phases S0..S4, guidance, attitude control, force/torque allocation and
 // PWM. Its only input is the SensorFrame; its only output the CommandFrame.
 #pragma once
@@ -10,6 +10,7 @@
 #include "gnc/allocation.h"
 #include "gnc/attitude_control.h"
 #include "gnc/guidance.h"
+#include "gnc/navigation.h"
 #include "gnc/pwm.h"
 #include "gnc/wheel_distribution.h"
 #include "link/frames.h"
@@ -85,6 +86,7 @@ struct GncParams {
   AttitudeLqrParams attitude;
   DesaturationParams desaturation;
   MissionPlan plan;
+  NavigationParams navigation;
 };
 
 // What the flight software reports about itself (for gnc.csv and events).
@@ -101,6 +103,7 @@ struct GncTelemetry {
   bool desaturating = false;
   bool nav_valid = false;
   bool inside_cone = true;  // final approach: inside the approach cone
+  NavSolution nav;          // the navigation solution this step
 };
 
 struct GncEvent {
@@ -115,6 +118,7 @@ class FlightSoftware {
   CommandFrame step(const SensorFrame& frame);
 
   const GncTelemetry& telemetry() const { return telemetry_; }
+  const Navigation& navigation() const { return navigation_; }
   // Events since the last call.
   std::vector<GncEvent> take_events();
 
@@ -139,8 +143,8 @@ class FlightSoftware {
   double phase_start_s_ = 0.0;
   double transfer_end_s_ = 0.0;
   Vec6 transfer_target_ = Vec6::Zero();
-  std::uint32_t last_nav_counter_ = 0;
-  bool have_nav_ = false;
+  Navigation navigation_;
+  Vec3 last_force_B_ = Vec3::Zero();  // thrust the last valve command makes, body axes
   Vec6 x_est_ = Vec6::Zero();
   Quat q_HB_est_ = Quat::Identity();
   Vec3 omega_est_ = Vec3::Zero();

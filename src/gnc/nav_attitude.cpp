@@ -11,14 +11,6 @@ namespace rvd {
 
 using Mat6x6 = AttitudeEkf::Mat6x6;
 
-Quat quat_from_rotation_vector(const Vec3& phi) {
-  const double angle = phi.norm();
-  // sin(a/2)/a -> 1/2 - a^2/48 for small a (series keeps full precision).
-  const double k = angle < 1e-6 ? 0.5 - angle * angle / 48.0 : std::sin(0.5 * angle) / angle;
-  Quat q(std::cos(0.5 * angle), k * phi.x(), k * phi.y(), k * phi.z());
-  return q.normalized();
-}
-
 AttitudeEkf::AttitudeEkf(const AttitudeEkfParams& params)
     : params_(params), gate_nis_(nis_gate(params.gate_probability, 3)) {
   if (!(params.gyro_arw_rad_sqrt_s >= 0.0) || !(params.gyro_rrw_rad_s_sqrt_s >= 0.0) ||

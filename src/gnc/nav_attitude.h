@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/rotation.h"
 #include "common/types.h"
 #include "gnc/kalman.h"
 
@@ -135,9 +136,5 @@ class AttitudeEkf {
   std::uint64_t n_applied_ = 0;
   std::uint64_t n_outliers_ = 0;
 };
-
-// Unit quaternion of the rotation vector phi (axis * angle): [cos(|phi|/2),
-// sin(|phi|/2) phi/|phi|], exact for any angle.
-Quat quat_from_rotation_vector(const Vec3& phi);
 
 }  // namespace rvd

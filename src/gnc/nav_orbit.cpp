@@ -8,7 +8,21 @@
 
 namespace rvd {
 
-Vec3 gravity_accel(const Vec3& r, const EarthGravity& g) {
+void EarthGravity::set_pole(const Vec3& pole_N) {
+  const Vec3 z = pole_N.normalized();
+  // Any x across the pole: J2 is symmetric about it.
+  const Vec3 seed = std::abs(z.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 y = z.cross(seed).normalized();
+  const Vec3 x = y.cross(z);
+  dcm_PN.row(0) = x.transpose();
+  dcm_PN.row(1) = y.transpose();
+  dcm_PN.row(2) = z.transpose();
+}
+
+namespace {
+
+// The formulas below in the pole frame P (z along the rotation axis).
+Vec3 gravity_accel_pole_frame(const Vec3& r, const EarthGravity& g) {
   const double r2 = r.squaredNorm(), rn = std::sqrt(r2);
   const double r3 = r2 * rn, r5 = r3 * r2;
   const double s = r.z() * r.z() / r2;  // sin^2 of the geocentric latitude
@@ -23,7 +37,7 @@ Vec3 gravity_accel(const Vec3& r, const EarthGravity& g) {
 // s = z^2 / r^2, c = (1 - 5s, 1 - 5s, 3 - 5s):
 //   dk/dr_j = -5 k r_j / r^2,  ds/dr_j = 2 (z delta_jz - s r_j) / r^2
 //   d a_i / d r_j = k (delta_ij c_i - 5 r_i r_j c_i / r^2 - 5 r_i ds/dr_j)
-Mat3 gravity_jacobian(const Vec3& r, const EarthGravity& g) {
+Mat3 gravity_jacobian_pole_frame(const Vec3& r, const EarthGravity& g) {
   const double r2 = r.squaredNorm(), rn = std::sqrt(r2), r3 = r2 * rn, r5 = r3 * r2;
   Mat3 G = -g.mu_m3_s2 / r3 * (Mat3::Identity() - 3.0 * r * r.transpose() / r2);
   const double s = r.z() * r.z() / r2;
@@ -35,6 +49,16 @@ Mat3 gravity_jacobian(const Vec3& r, const EarthGravity& g) {
     for (int j = 0; j < 3; ++j)
       G(i, j) += k * ((i == j ? c[i] : 0.0) - 5.0 * r[i] * r[j] * c[i] / r2 - 5.0 * r[i] * ds[j]);
   return G;
+}
+
+}  // namespace
+
+Vec3 gravity_accel(const Vec3& r_N, const EarthGravity& g) {
+  return g.dcm_PN.transpose() * gravity_accel_pole_frame(g.dcm_PN * r_N, g);
+}
+
+Mat3 gravity_jacobian(const Vec3& r_N, const EarthGravity& g) {
+  return g.dcm_PN.transpose() * gravity_jacobian_pole_frame(g.dcm_PN * r_N, g) * g.dcm_PN;
 }
 
 double orbit_rate(const Vec3& r_N, const Vec3& v_N) {

@@ -24,9 +24,16 @@ struct EarthGravity {
   double mu_m3_s2 = 3.986004418e14;  // EGM2008 / WGS 84 GM
   double radius_m = 6378137.0;       // WGS 84 equatorial radius (J2's reference radius)
   double j2 = 1.08262668e-3;         // EGM2008: -sqrt(5) x normalised C20 (-4.841654e-4)
+  // Axes of a frame whose z is the Earth's rotation axis, in ECI rows
+  // (identity: the pole is ECI z). An ECI frame of J2000 axes has the pole
+  // of a 2026 epoch 0.14 deg off its z: 2e-5 m/s^2 of J2 in the wrong
+  // direction at LEO, 1 cm/s of velocity in 10 minutes.
+  Mat3 dcm_PN = Mat3::Identity();
+  void set_pole(const Vec3& pole_N);
 };
 
-// Two-body + J2 acceleration [m/s^2] at r_N (ECI, m) and its Jacobian d a / d r.
+// Two-body + J2 acceleration [m/s^2] at r_N (ECI, m) and its Jacobian d a / d r
+// (J2 about the pole of g.dcm_PN).
 Vec3 gravity_accel(const Vec3& r_N, const EarthGravity& g);
 Mat3 gravity_jacobian(const Vec3& r_N, const EarthGravity& g);
 

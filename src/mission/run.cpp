@@ -84,7 +84,39 @@ std::vector<std::string> envelope_violations(const PortRelative& c, const Dockin
   return v;
 }
 
+// The navigation error of one step: estimate minus truth.
+struct NavError {
+  Vec3 dr_H = Vec3::Zero();
+  Vec3 dv_H = Vec3::Zero();
+  double attitude_deg = 0.0;
+};
+NavError nav_error(const NavSolution& nav, const TruthState& t) {
+  NavError e;
+  e.dr_H = nav.x_CT_H.head<3>() - t.r_CT_H;
+  e.dv_H = nav.x_CT_H.tail<3>() - t.v_CT_H;
+  e.attitude_deg = rotation_angle(t.q_HB.conjugate() * nav.q_HB) * kRadToDeg;
+  return e;
+}
+
 }  // namespace
+
+void NavErrorStats::add(double dr, double dv, double da) {
+  ++samples;
+  position_rms_m += dr * dr;
+  velocity_rms_mps += dv * dv;
+  attitude_rms_deg += da * da;
+  position_max_m = std::max(position_max_m, dr);
+  velocity_max_mps = std::max(velocity_max_mps, dv);
+  attitude_max_deg = std::max(attitude_max_deg, da);
+}
+
+void NavErrorStats::finish() {
+  if (samples == 0) return;
+  const double n = static_cast<double>(samples);
+  position_rms_m = std::sqrt(position_rms_m / n);
+  velocity_rms_mps = std::sqrt(velocity_rms_mps / n);
+  attitude_rms_deg = std::sqrt(attitude_rms_deg / n);
+}
 
 RunResult run_mission(const Scenario& s, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -93,8 +125,9 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
   RunResult result;
 
   const bool write = !options.output_dir.empty();
-  CsvWriter truth_csv, gnc_csv, sensors_csv;
+  CsvWriter truth_csv, gnc_csv, sensors_csv, nav_csv;
   const bool log_sensors = s.world.sensors.enabled;
+  const bool log_nav = s.gnc.navigation.mode == NavigationMode::kFilter;
   std::ofstream events;
   const std::filesystem::path dir(options.output_dir);
   if (write) {
@@ -127,6 +160,15 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
               "lidar_range_m,lidar_azimuth_rad,lidar_elevation_rad,camera_status,camera_counter,"
               "camera_range_m,camera_azimuth_rad,camera_elevation_rad,camera_roll_rad,"
               "camera_pitch_rad,camera_yaw_rad");
+    }
+    if (log_nav) {
+      nav_csv.open(dir / "nav.csv",
+                   "time_s,valid,relative_source," + xyz("r_est_H", "m") + "," +
+                       xyz("v_est_H", "mps") + "," + xyz("sigma_r_H", "m") + "," +
+                       xyz("sigma_v_H", "mps") + ",q_HB_est_w,q_HB_est_x,q_HB_est_y,q_HB_est_z," +
+                       xyz("sigma_attitude_B", "rad") + "," + xyz("gyro_bias_B", "rad_s") +
+                       ",orbit_sigma_r_m,relative_nis,attitude_nis,orbit_nis,relative_updates,"
+                       "attitude_updates,orbit_updates,outliers");
     }
     events.open(dir / "events.log", std::ios::binary | std::ios::trunc);
     if (!events) throw RuntimeError((dir / "events.log").string() + ": cannot open for writing");
@@ -164,6 +206,19 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
     gnc_csv.vec(g.accel_cmd_H).vec(g.force_cmd_B).vec(g.torque_cmd_B).field(g.mass_est_kg);
     gnc_csv.field(g.s1_x_m).field(g.desaturating ? 1.0 : 0.0);
     gnc_csv.end_row();
+    if (!log_nav) return;
+    const NavSolution& n = g.nav;
+    nav_csv.field(t.time_s).field(n.valid ? 1.0 : 0.0).field(to_string(n.relative_source));
+    nav_csv.vec(n.x_CT_H.head<3>()).vec(n.x_CT_H.tail<3>());
+    nav_csv.vec(n.sigma_x_CT_H.head<3>()).vec(n.sigma_x_CT_H.tail<3>());
+    nav_csv.field(n.q_HB.w()).field(n.q_HB.x()).field(n.q_HB.y()).field(n.q_HB.z());
+    nav_csv.vec(n.attitude_sigma_rad).vec(n.gyro_bias_B_rad_s).field(n.orbit_position_sigma_m);
+    nav_csv.field(n.relative_nis).field(n.attitude_nis).field(n.orbit_nis);
+    nav_csv.field(static_cast<double>(n.relative_updates))
+        .field(static_cast<double>(n.attitude_updates))
+        .field(static_cast<double>(n.orbit_updates))
+        .field(static_cast<double>(n.outliers));
+    nav_csv.end_row();
   };
 
   auto log_sensor_row = [&](const SensorFrame& f) {
@@ -214,7 +269,15 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
     if (log_sensors) sensor_events(frame);
 
     const GncTelemetry& g = fsw.telemetry();
+    if (g.nav.valid) {
+      const NavError e = nav_error(g.nav, world.truth());
+      current.nav.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
+    }
     if (g.phase != phase) {
+      if (phase == Phase::kStationKeepingS3 && g.nav.valid) {
+        const NavError e = nav_error(g.nav, world.truth());
+        result.nav_at_s3.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
+      }
       current.end_s = frame.time_s;
       current.propellant_kg = phase_start_mass - world.truth().mass_kg;
       current.end_r_CT_H_m = world.truth().r_CT_H;
@@ -241,6 +304,7 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
     result.delta_v_mps += dv;
     result.delta_v_net_mps += dv_net;
 
+    const TruthState truth_before_step = world.truth();
     world.step();
     result.max_wheel_momentum_Nms = std::max(
         result.max_wheel_momentum_Nms, world.truth().wheel_momentum_Nms.cwiseAbs().maxCoeff());
@@ -248,6 +312,12 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
     const PortRelative pr = world.port_relative();
     const double t_now = world.truth().time_s;
     if (pr.axial_m <= 0.0) {
+      if (g.nav.valid) {
+        // The last estimate against the truth it was made for.
+        const NavError e = nav_error(g.nav, truth_before_step);
+        result.nav_at_contact.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
+        result.nav_position_error_at_contact_H_m = e.dr_H;
+      }
       ContactReport& c = result.contact;
       c.happened = true;
       c.time_s = t_now;
@@ -281,6 +351,9 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
   current.end_r_CT_H_m = t_end.r_CT_H;
   current.end_v_CT_H_mps = t_end.v_CT_H;
   result.phases.push_back(current);
+  for (PhaseRecord& p : result.phases) p.nav.finish();
+  result.nav_at_s3.finish();
+  result.nav_at_contact.finish();
   if (write) log_row(t_end, fsw.telemetry());
   log_event(t_end.time_s, "end: " + result.end_reason);
 
@@ -296,6 +369,7 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
     truth_csv.close();
     gnc_csv.close();
     if (log_sensors) sensors_csv.close();
+    if (log_nav) nav_csv.close();
     events.close();
     std::ofstream summary(dir / "summary.json", std::ios::binary | std::ios::trunc);
     summary << summary_json(s, result);
@@ -333,6 +407,15 @@ std::string summary_json(const Scenario& s, const RunResult& r) {
   env["max_angular_misalignment_deg"] = s.envelope.max_angular_misalignment_deg;
   env["max_angular_rate_deg_s"] = s.envelope.max_angular_rate_deg_s;
   j["envelope"] = env;
+  auto nav_json = [](const NavErrorStats& n) {
+    return nlohmann::ordered_json{{"samples", n.samples},
+                                  {"position_rms_m", n.position_rms_m},
+                                  {"position_max_m", n.position_max_m},
+                                  {"velocity_rms_mps", n.velocity_rms_mps},
+                                  {"velocity_max_mps", n.velocity_max_mps},
+                                  {"attitude_rms_deg", n.attitude_rms_deg},
+                                  {"attitude_max_deg", n.attitude_max_deg}};
+  };
   nlohmann::ordered_json phases = nlohmann::ordered_json::array();
   for (const PhaseRecord& p : r.phases) {
     phases.push_back(
@@ -343,9 +426,17 @@ std::string summary_json(const Scenario& s, const RunResult& r) {
          {"delta_v_net_mps", p.delta_v_net_mps},
          {"propellant_kg", p.propellant_kg},
          {"end_r_CT_H_m", {p.end_r_CT_H_m.x(), p.end_r_CT_H_m.y(), p.end_r_CT_H_m.z()}},
-         {"end_v_CT_H_mps", {p.end_v_CT_H_mps.x(), p.end_v_CT_H_mps.y(), p.end_v_CT_H_mps.z()}}});
+         {"end_v_CT_H_mps", {p.end_v_CT_H_mps.x(), p.end_v_CT_H_mps.y(), p.end_v_CT_H_mps.z()}},
+         {"navigation_error", nav_json(p.nav)}});
   }
   j["phases"] = phases;
+  nlohmann::ordered_json nav;
+  nav["mode"] = s.gnc.navigation.mode == NavigationMode::kFilter ? "filter" : "ideal";
+  nav["at_s3"] = nav_json(r.nav_at_s3);
+  nav["at_contact"] = nav_json(r.nav_at_contact);
+  const Vec3& e = r.nav_position_error_at_contact_H_m;
+  nav["position_error_at_contact_H_m"] = {e.x(), e.y(), e.z()};
+  j["navigation"] = nav;
   nlohmann::ordered_json wps;
   for (const auto& [name, r_H] : r.waypoints_H_m) wps[name] = {r_H.x(), r_H.y(), r_H.z()};
   j["waypoints_H_m"] = wps;

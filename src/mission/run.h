@@ -2,12 +2,27 @@
 // stepped in lockstep, with logs and a summary written to a run folder.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "mission/scenario.h"
 
 namespace rvd {
+
+// Navigation error (estimate minus truth) over a phase or at an instant:
+// relative position and velocity in the Hill frame, attitude to it.
+struct NavErrorStats {
+  std::int64_t samples = 0;
+  double position_rms_m = 0.0;
+  double position_max_m = 0.0;
+  double velocity_rms_mps = 0.0;
+  double velocity_max_mps = 0.0;
+  double attitude_rms_deg = 0.0;
+  double attitude_max_deg = 0.0;
+  void add(double dr_m, double dv_mps, double datt_deg);
+  void finish();  // sums of squares -> RMS
+};
 
 struct PhaseRecord {
   std::string name;
@@ -18,6 +33,7 @@ struct PhaseRecord {
   double propellant_kg = 0.0;
   Vec3 end_r_CT_H_m = Vec3::Zero();  // true relative state when the phase ended
   Vec3 end_v_CT_H_mps = Vec3::Zero();
+  NavErrorStats nav;  // while the navigation solution was valid
 };
 
 struct ContactReport {
@@ -39,6 +55,11 @@ struct RunResult {
   double max_wheel_momentum_Nms = 0.0;
   ContactReport contact;
   std::vector<PhaseRecord> phases;
+  // Navigation error at the end of the S3 hold and at contact (one sample
+  // each), the relative position error also as a vector (Hill axes).
+  NavErrorStats nav_at_s3;
+  NavErrorStats nav_at_contact;
+  Vec3 nav_position_error_at_contact_H_m = Vec3::Zero();
   Ticks steps = 0;
   // Waypoints as flown: S0 the start, S1 where the raise began (it is
   // recomputed in flight), S2 and S3 from the plan, S4 the target port.

@@ -6,17 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/frames.h"
 #include "common/rotation.h"
 #include "common/time.h"
 
 namespace rvd {
 namespace {
-
-Quat quat_from_rotation_vector(const Vec3& rv) {
-  const double angle = rv.norm();
-  if (angle < 1e-15) return Quat::Identity();
-  return Quat(Eigen::AngleAxisd(angle, rv / angle));
-}
 
 // A rate must be a whole number of base steps.
 double period_of_rate(const ConfigNode& node, const std::string& key, double step_s) {
@@ -296,6 +291,140 @@ void check_inertia(const ConfigNode& node, const std::string& key, const Mat3& J
     node.fail(key, "violates the triangle inequality of principal moments");
 }
 
+// What the flight software knows of a range/bearing sensor: its mounting
+// and datasheet sigmas (noise and per-run bias combined), never the values
+// drawn for a run.
+RangeBearingSensorModel range_bearing_knowledge(
+    const Vec3& position_BG, const Quat& q_SB, double min_range, double max_range,
+    const RangeBearingValues& noise_min, const RangeBearingValues& noise_max,
+    const RangeBearingValues& bias_min, const RangeBearingValues& bias_max, double delay_s) {
+  // Floors keep the filter's innovation covariance positive with error-free
+  // sensors (sensors.errors: false).
+  const Vec3 floor(1e-3, 1e-6, 1e-6);
+  auto total = [&](const RangeBearingValues& n, const RangeBearingValues& b) -> Vec3 {
+    const Vec3 v(std::hypot(n.range_m, b.range_m), std::hypot(n.azimuth_rad, b.azimuth_rad),
+                 std::hypot(n.elevation_rad, b.elevation_rad));
+    return v.cwiseMax(floor);
+  };
+  RangeBearingSensorModel m;
+  m.position_BG_m = position_BG;
+  m.q_SB = q_SB;
+  m.min_range_m = min_range;
+  m.max_range_m = max_range;
+  m.sigma_at_min_range = total(noise_min, bias_min);
+  m.sigma_at_max_range = total(noise_max, bias_max);
+  m.bias_sigma_at_min_range = Vec3(bias_min.range_m, bias_min.azimuth_rad, bias_min.elevation_rad);
+  m.bias_sigma_at_max_range = Vec3(bias_max.range_m, bias_max.azimuth_rad, bias_max.elevation_rad);
+  m.delay_s = delay_s;
+  return m;
+}
+
+// gnc.navigation and the optional gnc.navigation_filter section: the
+// filters' tunings (defaults in docs/navigation.md) and the sensor knowledge
+// taken from the scenario's nominal sensor suite.
+NavigationParams read_navigation(const ConfigNode& gnc, const Scenario& s, bool filter) {
+  NavigationParams n;
+  n.mode = filter ? NavigationMode::kFilter : NavigationMode::kIdeal;
+  n.step_s = s.world.step_s;
+  NavigationFilterParams& f = n.filter;
+  const SensorSuiteParams& sensors = s.world.sensors;
+  const bool nonlinear_world = s.world.truth == TruthModel::kNonlinear;
+  const auto node = gnc.optional_child("navigation_filter");
+  auto num = [&](const char* key, double fallback, Range r) {
+    return node ? node->number(key, fallback, r) : fallback;
+  };
+  auto txt = [&](const char* key, const std::string& fallback) {
+    return node ? node->text(key, fallback) : fallback;
+  };
+  // The relative prediction model and the orbit filter's J2 follow the world
+  // the scenario flies in unless set.
+  const std::string dyn = txt("relative_dynamics", nonlinear_world ? "nonlinear" : "cw");
+  if (dyn != "cw" && dyn != "nonlinear") {
+    node->fail("relative_dynamics", "must be one of: cw, nonlinear");
+  }
+  f.relative_dynamics = dyn == "cw" ? RelativeDynamics::kCw : RelativeDynamics::kNonlinear;
+  const bool j2 =
+      node ? node->boolean("orbit_j2", nonlinear_world && s.world.environment.gravity.j2_enabled)
+           : (nonlinear_world && s.world.environment.gravity.j2_enabled);
+  f.orbit.gravity.mu_m3_s2 = s.world.environment.gravity.mu_m3_s2;
+  f.orbit.gravity.radius_m = s.world.environment.gravity.equatorial_radius_m;
+  f.orbit.gravity.j2 = s.world.environment.gravity.j2;
+  // The Earth's rotation axis at the epoch, from the Earth orientation model
+  // the flight software also uses for GPS (ERFA).
+  f.orbit.gravity.set_pole(earth_rotation_at(epoch_from_utc(s.world.epoch_utc)).pole_N());
+  if (!j2) f.orbit.gravity.j2 = 0.0;
+  const double gate = num("gate_probability", 0.9999, Range::between(0.0, 1.0));
+  f.attitude.gate_probability = gate;
+  f.orbit.gate_probability = gate;
+  f.relative.gate_probability = gate;
+  f.orbit.accel_noise_psd_m2_s3 =
+      num("orbit_accel_psd_m2_s3", f.orbit.accel_noise_psd_m2_s3, Range::non_negative());
+  f.relative.accel_noise_psd_m2_s3 = Vec3::Constant(
+      num("relative_accel_psd_m2_s3", f.relative.accel_noise_psd_m2_s3.x(), Range::non_negative()));
+  f.relative_psd_range_gain =
+      num("relative_psd_range_gain", f.relative_psd_range_gain, Range::non_negative());
+  f.thrust_error_fraction =
+      num("thrust_error_fraction", f.thrust_error_fraction, Range::between(0.0, 1.0));
+  f.thrust_error_correlation_s =
+      num("thrust_error_correlation_s", f.thrust_error_correlation_s, Range::non_negative());
+  f.initial_velocity_sigma_mps =
+      num("initial_velocity_sigma_mps", f.initial_velocity_sigma_mps, Range::positive());
+  f.handover_timeout_s = num("handover_timeout_s", f.handover_timeout_s, Range::positive());
+  f.max_rejections_before_reset = static_cast<int>(
+      node ? node->integer("max_rejections_before_reset", f.max_rejections_before_reset, 1, 1000000)
+           : f.max_rejections_before_reset);
+
+  // Gyro densities from the IMU's datasheet: ARW plus the quantisation
+  // (LSB^2 / 12 per sample is a white density LSB^2 dt / 12), and the
+  // Gauss-Markov bias instability seen as a random walk, sigma sqrt(2 / tau).
+  const InertialTriadParams& gyro = sensors.imu.gyro;
+  const double dt_imu = sensors.imu.timing.period_s();
+  const double lsb = gyro.adc.bits > 0 ? adc_lsb(gyro.adc) : 0.0;
+  const double arw = std::sqrt(gyro.random_walk * gyro.random_walk + lsb * lsb * dt_imu / 12.0);
+  const double rrw =
+      std::isfinite(gyro.bias_instability_tau_s)
+          ? gyro.bias_instability_sigma * std::sqrt(2.0 / gyro.bias_instability_tau_s)
+          : 0.0;
+  f.attitude.gyro_arw_rad_sqrt_s =
+      num("gyro_arw_rad_sqrt_s", std::max(arw, 1e-7), Range::positive());
+  f.attitude.gyro_rrw_rad_s_sqrt_s =
+      num("gyro_rrw_rad_s_sqrt_s", std::max(rrw, 1e-10), Range::positive());
+  f.initial_bias_sigma_rad_s =
+      std::max(std::hypot(gyro.bias_sigma, gyro.bias_instability_sigma), 1e-7);
+
+  f.epoch = epoch_from_utc(s.world.epoch_utc);
+  f.com_BG_m = s.gnc.vehicle.com_BG_m;
+  f.thrust_N = s.gnc.vehicle.thrusters.thrust_N;
+  f.thruster_direction_B = s.gnc.vehicle.thrusters.direction_B;
+  f.gps.position_sigma_m = std::max(sensors.gps.position_sigma_m, 0.01);
+  f.gps.velocity_sigma_mps = std::max(sensors.gps.velocity_sigma_mps, 1e-4);
+  f.imu.delay_s = static_cast<double>(sensors.imu.timing.delay_ticks) * s.world.step_s;
+  const StarTrackerParams& st = sensors.star_tracker;
+  f.star_tracker.q_SB = st.q_SB;
+  f.star_tracker.sigma0_S_rad = st.noise_sigma0_rad.cwiseMax(Vec3::Constant(1e-6));
+  f.star_tracker.rate_gain_S_s = st.noise_rate_gain_s;
+  f.star_tracker.mounting_sigma_rad = st.mounting_error_sigma_rad;
+  f.star_tracker.delay_s = static_cast<double>(st.timing.delay_ticks) * s.world.step_s;
+  for (auto [model, p] :
+       {std::pair{&f.radio_finder, &sensors.radio_finder}, std::pair{&f.lidar, &sensors.lidar}}) {
+    *model = range_bearing_knowledge(p->position_BG_m, p->q_SB, p->min_range_m, p->max_range_m,
+                                     p->noise_sigma_at_min_range, p->noise_sigma_at_max_range,
+                                     p->bias_sigma_at_min_range, p->bias_sigma_at_max_range,
+                                     static_cast<double>(p->timing.delay_ticks) * s.world.step_s);
+  }
+  const CameraParams& cam = sensors.camera;
+  f.camera = range_bearing_knowledge(
+      cam.position_BG_m, cam.q_CB, cam.min_range_m, cam.max_position_range_m,
+      cam.position_noise_sigma_at_min_range, cam.position_noise_sigma_at_max_range,
+      cam.position_bias_sigma_at_min_range, cam.position_bias_sigma_at_max_range,
+      static_cast<double>(cam.timing.delay_ticks) * s.world.step_s);
+  f.camera_max_attitude_range_m = cam.max_attitude_range_m;
+  if (filter && !sensors.enabled) {
+    gnc.fail("navigation", "filter navigation needs the sensors (sensors.enabled: true)");
+  }
+  return n;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
@@ -412,7 +541,7 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   // above; later dispersions act on the truth only.
   const ConfigNode gnc = root.child("gnc");
   GncParams& g = s.gnc;
-  gnc.choice("navigation", {"ideal"});
+  const bool filter_navigation = gnc.choice("navigation", {"ideal", "filter"}) == "filter";
   g.guidance_frame = gnc.choice("guidance_frame", {"curvilinear", "rectilinear"}) == "curvilinear"
                          ? GuidanceFrame::kCurvilinear
                          : GuidanceFrame::kRectilinear;
@@ -491,6 +620,8 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   a.lateral_damping = appr.number("lateral_damping", Range::positive());
   a.cone_half_angle_deg = appr.number("cone_half_angle_deg", Range{0.0, 90.0, false, true});
   a.cone_base_radius_m = appr.number("cone_base_radius_m", Range::non_negative());
+
+  g.navigation = read_navigation(gnc, s, filter_navigation);
 
   doc.check_unused();
   s.resolved_yaml = doc.dump();

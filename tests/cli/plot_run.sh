@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A short run with plots: the run folder must hold both PNGs.
+# A short run with plots: the run folder must hold every output and plot.
 set -eu
 rvdsim=$1
 source_dir=$2
@@ -7,7 +7,8 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 RVDSIM_TOOLS_DIR="$source_dir/tools" timeout 300 "$rvdsim" run "$source_dir/config/nominal.yaml" \
   -o "$dir/run" --set sim.duration_s=300 >/dev/null
-for f in truth.csv gnc.csv sensors.csv events.log summary.json scenario.yaml trajectory.png mission.png sensors.png; do
+for f in truth.csv gnc.csv sensors.csv nav.csv events.log summary.json scenario.yaml trajectory.png \
+    mission.png sensors.png nav_trajectory.png nav_errors.png; do
   [ -s "$dir/run/$f" ] || { echo "missing $f"; exit 1; }
 done
 echo "ok: run folder complete"

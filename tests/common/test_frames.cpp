@@ -74,6 +74,23 @@ TEST(FramesTest, GreenwichOnTheEquatorAtJ2000) {
   RecordProperty("j2000_ra_error_rad", sci(d_ra));
 }
 
+TEST(FramesTest, CachedEarthRotationStaysOnTheFullModel) {
+  // Refreshed once a minute and spun in between: within 2e-9 rad of the
+  // full ERFA rotation over an hour sampled at 7 s, and exact at a refresh.
+  const Epoch e = epoch_2025();
+  CachedEarthRotation cache(60.0);
+  double worst = 0.0;
+  for (double t = 0.0; t <= 3600.0; t += 7.0) {
+    const Mat3 d = cache.dcm_EN(e, t) * dcm_ecef_from_eci(e, t).transpose();
+    worst = std::max(worst, rotation_angle(Quat(d)));
+  }
+  EXPECT_LT(worst, 2e-9);
+  EXPECT_GT(worst, 0.0);
+  // A clock that goes back refreshes.
+  const Mat3 back = cache.dcm_EN(e, 10.0) * dcm_ecef_from_eci(e, 10.0).transpose();
+  EXPECT_LT(rotation_angle(Quat(back)), 1e-15);
+}
+
 TEST(FramesTest, EarthRotationAngleAndPrecessedPoleIn2025) {
   const Epoch e = epoch_2025();
   const Mat3 m = dcm_ecef_from_eci(e, 0.0);

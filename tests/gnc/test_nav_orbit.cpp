@@ -97,6 +97,26 @@ TEST(OrbitGravity, JacobianMatchesFiniteDifferences) {
   }
 }
 
+TEST(OrbitGravity, J2AboutATiltedPoleIsTheRotatedField) {
+  // With the pole turned by R (pole = R z), the field at R r is R times the
+  // field at r about z, and the Jacobian R G R'.
+  const Mat3 R = (Eigen::AngleAxisd(0.0025, Vec3(1, -2, 0.5).normalized())).toRotationMatrix();
+  EarthGravity tilted = kEarth;
+  tilted.set_pole(R * Vec3::UnitZ());
+  Rng rng(33, "orbit.pole");
+  for (int k = 0; k < 20; ++k) {
+    const Vec3 r = (6.6e6 + 6e5 * rng.uniform()) * normal3(rng).normalized();
+    const Vec3 a = gravity_accel(r, kEarth);
+    EXPECT_LT((gravity_accel(R * r, tilted) - R * a).norm(), 1e-14 * a.norm());
+    const Mat3 G = gravity_jacobian(r, kEarth);
+    EXPECT_LT((gravity_jacobian(R * r, tilted) - R * G * R.transpose()).norm(), 1e-13 * G.norm());
+  }
+  // A pole along z gives back the identity frame.
+  EarthGravity z = kEarth;
+  z.set_pole(Vec3(0, 0, 2));
+  EXPECT_LT((z.dcm_PN - Mat3::Identity()).norm(), 1e-15);
+}
+
 TEST(OrbitGravity, TwoBodyPropagationFollowsKepler) {
   // Elliptic orbit (e = 0.1) without J2 against Kepler's equation solved here.
   EarthGravity g = kEarth;

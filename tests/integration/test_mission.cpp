@@ -17,7 +17,7 @@ const std::string kNominal = std::string(RVDSIM_SOURCE_DIR) + "/config/nominal.y
 
 // The thesis-comparable case on top of the nominal scenario: CW truth, no
 // environment or actuator errors, no delay, the target held on LVLH, guidance
-// in the plain Hill frame.
+// in the plain Hill frame, ideal navigation.
 const std::vector<std::string> kThesisCase = {
     "sim.truth=cw",
     "sim.actuator_delay_steps=0",
@@ -32,6 +32,7 @@ const std::vector<std::string> kThesisCase = {
     "actuators.wheels.errors.torque_scale_sigma=0",
     "target.attitude_oscillation.amplitude_deg=[0, 0, 0]",
     "gnc.guidance_frame=rectilinear",
+    "gnc.navigation=ideal",
 };
 
 std::vector<std::string> thesis_case(std::vector<std::string> more = {}) {
@@ -159,19 +160,144 @@ TEST(Mission, S1FollowsTheActualAltitude) {
   EXPECT_LT((raise->end_r_CT_H_m - Vec3(-3000, 0, 0)).norm(), 1.0);
 }
 
-TEST(Mission, FullFidelityNominalDocks) {
-  // Nonlinear truth with J2, drag, gravity gradient, solar pressure and
-  // eclipses, thruster and wheel errors, the actuator delay and the target's
-  // oscillation: the nominal scenario as shipped.
-  const Scenario s = load_scenario(kNominal, {});
+// The nominal scenario as shipped, run once with its run folder: nonlinear
+// truth with J2, drag, gravity gradient, solar pressure and eclipses,
+// thruster, wheel and sensor errors, the actuator delay, the target's
+// oscillation, and the flight software on its navigation filters.
+class ShippedNominal : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() / "rvdsim_shipped");
+    std::filesystem::remove_all(*dir_);
+    scenario_ = new Scenario(load_scenario(kNominal, {"sim.log_rate_hz=0.1"}));
+    result_ = new RunResult(run_mission(*scenario_, {dir_->string()}));
+  }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_);
+    delete result_;
+    delete scenario_;
+    delete dir_;
+  }
+  static double time_of(const std::string& what) {
+    const std::string events = slurp(*dir_ / "events.log");
+    const std::size_t at = events.find(what);
+    if (at == std::string::npos) return -1.0;
+    const std::size_t line = events.rfind('\n', at);
+    return std::stod(events.substr(line == std::string::npos ? 0 : line + 1, 13));
+  }
+  // One run, several checks (a run takes ~10 s; ctest runs each test in
+  // its own process).
+  static void DocksOnTheFiltersWithinTwentyFivePercentOfThePlan();
+  static void NavigationIsAccurateWhereItMatters();
+  static void RelativeNavigationHandsOverFromSensorToSensor();
+  static void SensorsAcquireAtTheirRanges();
+  static std::filesystem::path* dir_;
+  static Scenario* scenario_;
+  static RunResult* result_;
+};
+std::filesystem::path* ShippedNominal::dir_ = nullptr;
+Scenario* ShippedNominal::scenario_ = nullptr;
+RunResult* ShippedNominal::result_ = nullptr;
+
+void ShippedNominal::DocksOnTheFiltersWithinTwentyFivePercentOfThePlan() {
+  const Scenario& s = *scenario_;
+  const RunResult& r = *result_;
   ASSERT_EQ(s.world.truth, TruthModel::kNonlinear);
-  const RunResult r = run_mission(s, {});
+  ASSERT_EQ(s.gnc.navigation.mode, NavigationMode::kFilter);
   EXPECT_TRUE(r.docked) << r.end_reason;
   EXPECT_TRUE(r.contact.inside_envelope);
-  EXPECT_LT(r.propellant_kg, 1.20 * kPlanPropellantKg);
+  EXPECT_LT(r.propellant_kg, 1.25 * kPlanPropellantKg);
   const PhaseRecord* radial = find_phase(r, "radial_transfer");
   ASSERT_NE(radial, nullptr);
   EXPECT_LT((radial->end_r_CT_H_m - Vec3(-500, 0, 0)).norm(), 5.0);
+}
+
+void ShippedNominal::NavigationIsAccurateWhereItMatters() {
+  const RunResult& r = *result_;
+  // At contact the relative position error is a small part of the 0.10 m
+  // lateral envelope; at the end of the S3 hold (500 m) well inside the hold
+  // tolerance of 10 m.
+  ASSERT_EQ(r.nav_at_contact.samples, 1);
+  EXPECT_LT(r.nav_at_contact.position_max_m, 0.03);
+  EXPECT_LT(r.nav_at_contact.velocity_max_mps, 0.002);
+  EXPECT_LT(r.nav_at_contact.attitude_max_deg, 0.05);
+  ASSERT_EQ(r.nav_at_s3.samples, 1);
+  EXPECT_LT(r.nav_at_s3.position_max_m, 1.0);
+  const PhaseRecord* approach = find_phase(r, "final_approach");
+  ASSERT_NE(approach, nullptr);
+  EXPECT_GT(approach->nav.samples, 0);
+  EXPECT_LT(approach->nav.position_rms_m, 1.0);
+  const std::string summary = slurp(*dir_ / "summary.json");
+  for (const char* key : {"\"navigation\"", "\"at_contact\"", "\"at_s3\"", "\"navigation_error\"",
+                          "\"position_rms_m\"", "\"attitude_max_deg\""}) {
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  }
+}
+
+void ShippedNominal::RelativeNavigationHandsOverFromSensorToSensor() {
+  const double rf = time_of("gnc: navigation: relative sensor radio_finder");
+  const double lidar = time_of("gnc: navigation: relative sensor lidar");
+  const double camera = time_of("gnc: navigation: relative sensor camera");
+  EXPECT_GE(rf, 0.0);
+  EXPECT_LT(rf, 2.0);
+  EXPECT_GT(lidar, rf);
+  EXPECT_GT(camera, lidar);
+  // Each hand-over follows the sensor's acquisition.
+  EXPECT_GE(lidar, time_of("sensor lidar: NACQ -> ACQ"));
+  EXPECT_GE(camera, time_of("sensor camera: NACQ -> ACQ"));
+  // nav.csv: a row per log period with the estimate and its sigmas.
+  std::ifstream csv(*dir_ / "nav.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  for (const char* col : {"r_est_H_x_m", "sigma_r_H_x_m", "q_HB_est_w", "relative_nis"}) {
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  }
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_GT(rows, 2000);
+}
+
+void ShippedNominal::SensorsAcquireAtTheirRanges() {
+  // events.log records the acquisitions: the radio finder from S0 (30 km),
+  // the lidar inside its 5 km, the camera inside 300 m and its attitude
+  // (CAMACQ) inside 30 m.
+  EXPECT_LT(time_of("sensor radio_finder: NOP -> ACQ"), 1.0);
+  EXPECT_GE(time_of("sensor gps: NOP -> ACQ"), 0.0);
+  EXPECT_GE(time_of("sensor imu: NOP -> ACQ"), 0.0);
+  EXPECT_GE(time_of("sensor star_tracker: NOP -> ACQ"), 0.0);
+  const double lidar = time_of("sensor lidar: NACQ -> ACQ");
+  const double camera = time_of("sensor camera: NACQ -> ACQ");
+  const double camacq = time_of("sensor camera: ACQ -> CAMACQ");
+  EXPECT_GT(lidar, 0.0);
+  EXPECT_GT(camera, lidar);
+  EXPECT_GT(camacq, camera);
+  // sensors.csv has a row per log period.
+  std::ifstream csv(*dir_ / "sensors.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_NE(header.find("lidar_range_m"), std::string::npos);
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_GT(rows, 2000);
+}
+
+TEST_F(ShippedNominal, DocksOnTheFiltersWithEverySensorError) {
+  {
+    SCOPED_TRACE("DocksOnTheFiltersWithinTwentyFivePercentOfThePlan");
+    DocksOnTheFiltersWithinTwentyFivePercentOfThePlan();
+  }
+  {
+    SCOPED_TRACE("NavigationIsAccurateWhereItMatters");
+    NavigationIsAccurateWhereItMatters();
+  }
+  {
+    SCOPED_TRACE("RelativeNavigationHandsOverFromSensorToSensor");
+    RelativeNavigationHandsOverFromSensorToSensor();
+  }
+  {
+    SCOPED_TRACE("SensorsAcquireAtTheirRanges");
+    SensorsAcquireAtTheirRanges();
+  }
 }
 
 TEST(Mission, SameSeedGivesTheSameBytes) {
@@ -181,7 +307,8 @@ TEST(Mission, SameSeedGivesTheSameBytes) {
   const Scenario s = load_scenario(kNominal, shorten);
   run_mission(s, {(base / "a").string()});
   run_mission(s, {(base / "b").string()});
-  for (const char* f : {"truth.csv", "gnc.csv", "sensors.csv", "events.log", "scenario.yaml"}) {
+  for (const char* f :
+       {"truth.csv", "gnc.csv", "sensors.csv", "nav.csv", "events.log", "scenario.yaml"}) {
     const std::string a = slurp(base / "a" / f);
     EXPECT_FALSE(a.empty()) << f;
     EXPECT_EQ(a, slurp(base / "b" / f)) << f;
@@ -236,54 +363,19 @@ TEST(Mission, ConfigProblemsNameTheirPlace) {
   }
   // A rate that is not a whole number of base steps is refused.
   EXPECT_THROW(load_scenario(kNominal, {"gnc.control_rate_hz=30"}), ConfigError);
+  EXPECT_THROW(load_scenario(kNominal, {"gnc.navigation=kalman"}), ConfigError);
+  EXPECT_THROW(load_scenario(kNominal, {"sensors.enabled=false"}),
+               ConfigError);  // filter needs them
+  EXPECT_NO_THROW(load_scenario(kNominal, {"sensors.enabled=false", "gnc.navigation=ideal"}));
+  EXPECT_THROW(load_scenario(kNominal, {"gnc.navigation_filter.no_such_key=1"}), ConfigError);
+  EXPECT_THROW(load_scenario(kNominal, {"gnc.navigation_filter.relative_dynamics=exact"}),
+               ConfigError);
+  EXPECT_THROW(load_scenario(kNominal, {"gnc.navigation_filter.gate_probability=2"}), ConfigError);
   // The PWM period must hold whole control periods.
   EXPECT_THROW(load_scenario(kNominal, {"gnc.pwm.period_s=0.25"}), ConfigError);
   // An inertia matrix that no rigid body can have.
   EXPECT_THROW(load_scenario(kNominal, {"chaser.inertia_kgm2=[[1,0,0],[0,1,0],[0,0,5]]"}),
                ConfigError);
-}
-
-}  // namespace
-}  // namespace rvd
-
-namespace rvd {
-namespace {
-
-TEST(Mission, SensorsAcquireAtTheirRanges) {
-  // The nominal run logs every sensor and events.log records the
-  // acquisitions: the radio finder from S0 (30 km), the lidar inside its
-  // 5 km, the camera inside 300 m and its attitude (CAMACQ) inside 30 m.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rvdsim_sensors";
-  std::filesystem::remove_all(dir);
-  const Scenario s = load_scenario(kNominal, {"sim.log_rate_hz=0.1"});
-  const RunResult r = run_mission(s, {dir.string()});
-  ASSERT_TRUE(r.docked);
-  const std::string events = slurp(dir / "events.log");
-  auto time_of = [&](const std::string& what) {
-    const std::size_t at = events.find(what);
-    if (at == std::string::npos) return -1.0;
-    const std::size_t line = events.rfind('\n', at);
-    return std::stod(events.substr(line == std::string::npos ? 0 : line + 1, 13));
-  };
-  EXPECT_LT(time_of("sensor radio_finder: NOP -> ACQ"), 1.0);
-  EXPECT_GE(time_of("sensor gps: NOP -> ACQ"), 0.0);
-  EXPECT_GE(time_of("sensor imu: NOP -> ACQ"), 0.0);
-  EXPECT_GE(time_of("sensor star_tracker: NOP -> ACQ"), 0.0);
-  const double lidar = time_of("sensor lidar: NACQ -> ACQ");
-  const double camera = time_of("sensor camera: NACQ -> ACQ");
-  const double camacq = time_of("sensor camera: ACQ -> CAMACQ");
-  EXPECT_GT(lidar, 0.0);
-  EXPECT_GT(camera, lidar);
-  EXPECT_GT(camacq, camera);
-  // sensors.csv has a row per log period.
-  std::ifstream csv(dir / "sensors.csv");
-  std::string header, line;
-  std::getline(csv, header);
-  EXPECT_NE(header.find("lidar_range_m"), std::string::npos);
-  int rows = 0;
-  while (std::getline(csv, line)) ++rows;
-  EXPECT_GT(rows, 2000);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
