@@ -263,8 +263,23 @@ CommandFrame FlightSoftware::step(const SensorFrame& frame) {
 
   // Attitude control at its own rate; wheels take the torque demand.
   if (tick % control_period_ticks_ == 0) {
-    attitude_.integrate(q_HB_est_, params_.control_period_s);
-    telemetry_.torque_cmd_B = attitude_.torque(q_HB_est_, omega_est_, wheel_momentum_B);
+    // Attitude reference: the Hill frame, or the target's axes measured by
+    // the camera (low-passed) in the final approach.
+    const AttitudeReferenceParams& ref = params_.attitude_reference;
+    if (ref.camera_alignment && telemetry_.phase == Phase::kFinalApproach &&
+        nav.camera_attitude_valid && x_est_.head<3>().norm() < ref.max_range_m) {
+      const Vec3 measured = rotation_vector(q_HB_est_ * nav.q_BT);  // q_HT
+      const double gain = telemetry_.aligned_on_target
+                              ? std::min(1.0, params_.control_period_s / ref.time_constant_s)
+                              : 1.0;  // the first measurement starts the filter
+      reference_rotation_H_ += gain * (measured - reference_rotation_H_);
+      if (!telemetry_.aligned_on_target) event("attitude reference: target axes from the camera");
+      telemetry_.aligned_on_target = true;
+    }
+    telemetry_.q_HR = quat_from_rotation_vector(reference_rotation_H_);
+    const Quat q_RB = telemetry_.q_HR.conjugate() * q_HB_est_;
+    attitude_.integrate(q_RB, params_.control_period_s);
+    telemetry_.torque_cmd_B = attitude_.torque(q_RB, omega_est_, wheel_momentum_B);
     // The mean torque the thrusters make this cycle is known from the
     // on-times; the wheels make the rest (Eq. 3.40: the body feels -tau).
     Vec3 thruster_torque_B = Vec3::Zero();

@@ -73,6 +73,21 @@ struct DesaturationParams {
   bool translate_while_unloading = false;
 };
 
+// The attitude the controller holds: the target's Hill frame, or in the
+// final approach, once the camera measures the target's attitude (CAMACQ,
+// inside 30 m), the target's own axes, so that the ports meet aligned with
+// the target as it oscillates about its LVLH attitude.
+struct AttitudeReferenceParams {
+  bool camera_alignment = false;
+  // The camera's relative attitude is low-passed with this time constant
+  // (its noise is 1 deg at 30 m, 0.2 deg at 5 m; the target turns with
+  // periods of 600-1200 s).
+  double time_constant_s = 20.0;
+  // ... used inside this range only: the camera's attitude bias shrinks
+  // linearly from 0.5 deg at 30 m to 0.02 deg at 0.5 m.
+  double max_range_m = 10.0;
+};
+
 // Coordinates the transfers and holds are guided in (docs/gnc.md).
 enum class GuidanceFrame { kRectilinear, kCurvilinear };
 
@@ -84,6 +99,7 @@ struct GncParams {
   VehicleModel vehicle;
   PwmParams pwm;
   AttitudeLqrParams attitude;
+  AttitudeReferenceParams attitude_reference;
   DesaturationParams desaturation;
   MissionPlan plan;
   NavigationParams navigation;
@@ -102,8 +118,10 @@ struct GncTelemetry {
   double s1_x_m = 0.0;  // current S1 estimate
   bool desaturating = false;
   bool nav_valid = false;
-  bool inside_cone = true;  // final approach: inside the approach cone
-  NavSolution nav;          // the navigation solution this step
+  bool inside_cone = true;         // final approach: inside the approach cone
+  bool aligned_on_target = false;  // attitude reference from the camera
+  Quat q_HR = Quat::Identity();    // the attitude reference, Hill frame
+  NavSolution nav;                 // the navigation solution this step
 };
 
 struct GncEvent {
@@ -151,6 +169,7 @@ class FlightSoftware {
   WheelDistribution wheel_distribution_;
   std::array<double, kMaxWheels> wheel_cmd_{};
   bool unloading_ = false;
+  Vec3 reference_rotation_H_ = Vec3::Zero();  // filtered target attitude, rotation vector
 };
 
 }  // namespace rvd

@@ -587,6 +587,14 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   g.attitude.integral_weight = att.number("integral_weight", Range::non_negative());
   g.attitude.integral_max_torque_Nm = att.number("integral_max_torque_Nm", Range::positive());
 
+  if (const auto ref = att.optional_child("reference")) {
+    g.attitude_reference.camera_alignment = ref->boolean("camera_alignment", false);
+    g.attitude_reference.time_constant_s =
+        ref->number("time_constant_s", g.attitude_reference.time_constant_s, Range::positive());
+    g.attitude_reference.max_range_m =
+        ref->number("max_range_m", g.attitude_reference.max_range_m, Range::positive());
+  }
+
   const ConfigNode desat = gnc.child("desaturation");
   g.desaturation.start_fraction = desat.number("start_fraction", Range{0.0, 1.0, true, false});
   g.desaturation.stop_fraction = desat.number("stop_fraction", Range{0.0, 1.0, false, true});
