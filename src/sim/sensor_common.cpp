@@ -76,16 +76,19 @@ double adc_lsb(const AdcParams& adc) {
   return std::ldexp(adc.full_scale, 1 - adc.bits);
 }
 
+AdcConverter make_adc_converter(const AdcParams& adc) {
+  AdcConverter c;
+  c.full_scale = adc.full_scale;
+  c.bits = adc.bits;
+  if (adc.bits != 0) {
+    c.lsb = adc_lsb(adc);
+    c.top = std::ldexp(1.0, adc.bits - 1);
+  }
+  return c;
+}
+
 double adc_convert(const AdcParams& adc, double x) {
-  const double y = std::clamp(x, -adc.full_scale, adc.full_scale);
-  if (adc.bits == 0) return y;
-  const double lsb = adc_lsb(adc);
-  const double top = std::ldexp(1.0, adc.bits - 1);  // 2^(bits-1), exact
-  // Round to the nearest code (a real converter's code, not the C cast of
-  // the thesis' Eq. 3.83, which truncates towards zero and so biases every
-  // output by up to one LSB towards zero).
-  const double code = std::clamp(std::round(y / lsb), -top, top - 1.0);
-  return code * lsb;
+  return adc_convert(make_adc_converter(adc), x);
 }
 
 double linear_in_range(double range_m, double min_range_m, double max_range_m, double at_min,

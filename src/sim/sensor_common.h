@@ -25,6 +25,7 @@
 // nominal sets of docs/sensors.md.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -175,6 +176,43 @@ double adc_lsb(const AdcParams& adc);
 // being the two's-complement range [-2^(bits-1), 2^(bits-1) - 1] (so the
 // largest positive output is full_scale - LSB).
 double adc_convert(const AdcParams& adc, double x);
+
+// The same converter with its LSB and code range worked out once, for a
+// model that converts every sample: adc_convert(make_adc_converter(adc), x)
+// equals adc_convert(adc, x) bit for bit.
+struct AdcConverter {
+  double full_scale = std::numeric_limits<double>::infinity();
+  int bits = 0;
+  double lsb = 0.0;  // adc_lsb (bits > 0)
+  double top = 0.0;  // 2^(bits-1), exact (bits > 0)
+};
+AdcConverter make_adc_converter(const AdcParams& adc);
+
+// std::round (halves away from zero, the sign of zero kept), inline: the
+// converters round six values per IMU sample and the library call costs
+// more than the rounding.
+inline double round_half_away(double v) {
+  if (!(std::abs(v) < 0x1p52)) return std::round(v);                   // already whole, or NaN
+  const double t = static_cast<double>(static_cast<std::int64_t>(v));  // towards zero, exact
+  const double f = v - t;                                              // exact
+  double r = t;
+  if (f >= 0.5) {
+    r += 1.0;
+  } else if (f <= -0.5) {
+    r -= 1.0;
+  }
+  return std::copysign(r, v);
+}
+
+inline double adc_convert(const AdcConverter& c, double x) {
+  const double y = std::clamp(x, -c.full_scale, c.full_scale);
+  if (c.bits == 0) return y;
+  // Round to the nearest code (a real converter's code, not the C cast of
+  // the thesis' Eq. 3.83, which truncates towards zero and so biases every
+  // output by up to one LSB towards zero).
+  const double code = std::clamp(round_half_away(y / c.lsb), -c.top, c.top - 1.0);
+  return code * c.lsb;
+}
 
 // A sigma that varies linearly with range between its value at min_range and
 // its value at max_range (thesis §3.3.5: "the closer is the target, the lower

@@ -98,4 +98,28 @@ Vec3 imu_specific_force_B(const ImuParams& p, const ImuTruth& truth);
 ImuMessage imu_measure(const ImuParams& p, ImuState& s, const ImuTruth& truth,
                        bool bias_step_active, Rng& rng);
 
+// What imu_measure derives from the parameters and the per-run geometry of
+// the state, worked out once: the box misalignment DCM, each triad's
+// sensing axes, white-noise sigma, Gauss-Markov step and converter. It is
+// valid while p and the state's box_misalignment_rad and axis_tilt_rad stay
+// as they were (biases, scale factors and Gauss-Markov states are read from
+// the state at each measurement).
+struct InertialTriadModel {
+  Mat3 sensing_axes = Mat3::Identity();  // rows: unit sensing axes in IMU axes
+  double white_sigma = 0.0;              // random_walk / sqrt(sample period)
+  GaussMarkovStep bias_instability;
+  AdcConverter adc;
+};
+struct ImuModel {
+  Mat3 dcm_IB = Mat3::Identity();  // body -> IMU axes
+  InertialTriadModel accel;
+  InertialTriadModel gyro;
+};
+ImuModel make_imu_model(const ImuParams& p, const ImuState& s);
+
+// imu_measure with the model worked out beforehand: the same result, bit for
+// bit, and the same 12 draws.
+ImuMessage imu_measure(const ImuParams& p, const ImuModel& model, ImuState& s,
+                       const ImuTruth& truth, bool bias_step_active, Rng& rng);
+
 }  // namespace rvd

@@ -60,4 +60,19 @@ StarTrackerMessage star_tracker_measure(const StarTrackerParams& p, const StarTr
                                         const StarTrackerTruth& truth, bool bias_step_active,
                                         Rng& rng);
 
+// The per-run rotations of star_tracker_measure worked out once: q_bias
+// without and with the bias step. Valid while p and s stay as they were.
+struct StarTrackerModel {
+  Quat q_bias = Quat::Identity();
+  Quat q_bias_stepped = Quat::Identity();  // rotation_quat(bias_step_rad) * q_bias
+};
+StarTrackerModel make_star_tracker_model(const StarTrackerParams& p, const StarTrackerState& s);
+
+// star_tracker_measure with the model worked out beforehand: the same
+// result, bit for bit, and the same 3 draws.
+StarTrackerMessage star_tracker_measure_from_model(const StarTrackerParams& p,
+                                                   const StarTrackerModel& model,
+                                                   const StarTrackerTruth& truth,
+                                                   bool bias_step_active, Rng& rng);
+
 }  // namespace rvd

@@ -35,6 +35,8 @@ SensorSuite::SensorSuite(const SensorSuiteParams& params, std::uint64_t seed, co
       camera_rng_(seed, "sensor_camera"),
       imu_state_(imu_init(params.imu, imu_rng_)),
       star_tracker_state_(star_tracker_init(params.star_tracker, star_tracker_rng_)),
+      imu_model_(make_imu_model(params.imu, imu_state_)),
+      star_tracker_model_(make_star_tracker_model(params.star_tracker, star_tracker_state_)),
       radio_finder_state_(range_bearing_init(params.radio_finder, radio_finder_rng_)),
       lidar_state_(range_bearing_init(params.lidar, lidar_rng_)),
       camera_state_(camera_init(params.camera, camera_rng_)),
@@ -80,13 +82,14 @@ void SensorSuite::sample(const SensorTruthInputs& t, SensorFrame& frame) {
   }
   if (imu_.due(k)) {
     const ImuTruth m{t.a_ng_B, t.omega_BN_B, t.omega_dot_BN_B, t.r_com_BG_m};
-    imu_.push(k, imu_measure(params_.imu, imu_state_, m, imu_.bias_step_active(k), imu_rng_));
+    imu_.push(
+        k, imu_measure(params_.imu, imu_model_, imu_state_, m, imu_.bias_step_active(k), imu_rng_));
   }
   if (star_tracker_.due(k)) {
     const StarTrackerTruth m{t.q_NB, t.omega_BN_B};
-    star_tracker_.push(k,
-                       star_tracker_measure(params_.star_tracker, star_tracker_state_, m,
-                                            star_tracker_.bias_step_active(k), star_tracker_rng_));
+    star_tracker_.push(
+        k, star_tracker_measure_from_model(params_.star_tracker, star_tracker_model_, m,
+                                           star_tracker_.bias_step_active(k), star_tracker_rng_));
   }
   const RangeBearingTruth rb{t.r_TC_B, t.r_com_BG_m};
   if (radio_finder_.due(k)) {

@@ -59,6 +59,8 @@ class SensorSuite {
   Rng gps_rng_, imu_rng_, star_tracker_rng_, radio_finder_rng_, lidar_rng_, camera_rng_;
   ImuState imu_state_;
   StarTrackerState star_tracker_state_;
+  ImuModel imu_model_;                   // per-run constants of the IMU, worked out once
+  StarTrackerModel star_tracker_model_;  // and of the star tracker
   RangeBearingState radio_finder_state_, lidar_state_;
   CameraState camera_state_;
   SensorScheduler<GpsMessage> gps_;
