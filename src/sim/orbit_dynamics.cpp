@@ -30,4 +30,16 @@ Vec6 orbit_derivative(const Vec6& rv_N, double t_s, const OrbitEnvironment& env,
   return d;
 }
 
+Vec6 orbit_derivative_given_drag(const Vec6& rv_N, const OrbitEnvironment& env, const Vec3& drag_N,
+                                 const Vec3& extra_accel_N) {
+  OrbitAccelerations a;
+  a.gravity_N = gravity_acceleration(rv_N.head<3>(), env.gravity);
+  a.drag_N = drag_N;
+  a.extra_N = extra_accel_N;
+  Vec6 d;
+  d.head<3>() = rv_N.tail<3>();
+  d.tail<3>() = a.total_N();
+  return d;
+}
+
 }  // namespace rvd

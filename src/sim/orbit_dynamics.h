@@ -50,4 +50,9 @@ OrbitAccelerations orbit_accelerations(const Vec6& rv_N, double t_s, const Orbit
 Vec6 orbit_derivative(const Vec6& rv_N, double t_s, const OrbitEnvironment& env,
                       const VehicleAero& aero, const Vec3& extra_accel_N);
 
+// The same with the drag acceleration at rv_N given (drag_acceleration of the
+// vehicle at that state, or zero with drag off): the same sum, bit for bit.
+Vec6 orbit_derivative_given_drag(const Vec6& rv_N, const OrbitEnvironment& env, const Vec3& drag_N,
+                                 const Vec3& extra_accel_N);
+
 }  // namespace rvd

@@ -202,14 +202,10 @@ SensorFrame World::sense() {
     // Angular acceleration over the last step (the torques are held over it).
     in.omega_dot_BN_B = (truth_.omega_BN_B - previous_omega_BN_B_) / params_.step_s;
     // Non-gravitational acceleration: the thrust and solar pressure of the
-    // last step, plus drag at the current state (nonlinear truth).
+    // last step, plus drag at the current state (nonlinear truth; the first
+    // RK4 stage of the coming step reuses it).
     Vec3 a_ng_N = (truth_.q_NB * effort_.rcs.force_B + srp_force_C_N_) / truth_.mass_kg;
-    if (params_.truth == TruthModel::kNonlinear) {
-      VehicleAero aero_C = params_.chaser.aero;
-      aero_C.mass_kg = truth_.mass_kg;
-      a_ng_N += orbit_accelerations(truth_.rv_CN_N, truth_.time_s, orbit_env_, aero_C, Vec3::Zero())
-                    .drag_N;
-    }
+    if (params_.truth == TruthModel::kNonlinear) a_ng_N += chaser_drag_N();
     in.a_ng_B = truth_.q_NB.conjugate() * a_ng_N;
     in.r_com_BG_m = params_.chaser.com_BG_m;
     in.r_TC_B = -(truth_.q_HB.conjugate() * truth_.r_CT_H);
@@ -288,7 +284,22 @@ Vec3 World::sun_position_cached() {
   return sun_N_;
 }
 
-World::StateVector World::derivative(double t, const StateVector& x) const {
+const Vec3& World::chaser_drag_N() {
+  if (!chaser_drag_valid_) {
+    chaser_drag_N_ = Vec3::Zero();
+    if (params_.truth == TruthModel::kNonlinear && orbit_env_.drag_enabled) {
+      VehicleAero aero_C = params_.chaser.aero;
+      aero_C.mass_kg = truth_.mass_kg;
+      chaser_drag_N_ = drag_acceleration(truth_.rv_CN_N.head<3>(), truth_.rv_CN_N.tail<3>(),
+                                         orbit_env_.atmosphere, orbit_env_.earth, aero_C);
+    }
+    chaser_drag_valid_ = true;
+  }
+  return chaser_drag_N_;
+}
+
+World::StateVector World::derivative(double t, const StateVector& x,
+                                     const Vec3* chaser_drag_N) const {
   StateVector dx(size_);
   const Quat q_NB = Quat(x[q_at_], x[q_at_ + 1], x[q_at_ + 2], x[q_at_ + 3]).normalized();
   const Vec3 omega = x.segment<3>(omega_at_);
@@ -306,8 +317,11 @@ World::StateVector World::derivative(double t, const StateVector& x) const {
     VehicleAero aero_C = params_.chaser.aero;
     aero_C.mass_kg = mass;
     dx.segment<6>(0) = orbit_derivative(x.segment<6>(0), t, orbit_env_, aero_T, srp_accel_T_N_);
-    dx.segment<6>(6) = orbit_derivative(x.segment<6>(6), t, orbit_env_, aero_C,
-                                        thrust_N / mass + srp_force_C_N_ / mass);
+    const Vec3 extra_C_N = thrust_N / mass + srp_force_C_N_ / mass;
+    dx.segment<6>(6) =
+        chaser_drag_N != nullptr
+            ? orbit_derivative_given_drag(x.segment<6>(6), orbit_env_, *chaser_drag_N, extra_C_N)
+            : orbit_derivative(x.segment<6>(6), t, orbit_env_, aero_C, extra_C_N);
   }
   dx.segment<4>(q_at_) = quat_rate_wxyz(x.segment<4>(q_at_), omega);
   const Vec3 h_B = wheels_.momentum_B(x.segment(wheels_at_, wheels_.count()));
@@ -346,7 +360,14 @@ void World::step() {
   }
   auto f = [this](double t, const StateVector& x) { return derivative(t, x); };
   previous_omega_BN_B_ = truth_.omega_BN_B;
-  unpack(rk4_step(pack(), t0, params_.step_s, f));
+  const StateVector x0 = pack();
+  // The first stage is at the current state, where sense() may already have
+  // evaluated the chaser's drag.
+  const StateVector k1 = params_.truth == TruthModel::kNonlinear
+                             ? derivative(t0, x0, &chaser_drag_N())
+                             : derivative(t0, x0);
+  unpack(rk4_step(x0, k1, t0, params_.step_s, f));
+  chaser_drag_valid_ = false;
   ++truth_.tick;
   refresh_derived();
 }

@@ -183,7 +183,13 @@ class World {
   StateVector pack() const;
   void unpack(const StateVector& x);
   void refresh_derived();
-  StateVector derivative(double t, const StateVector& x) const;
+  // chaser_drag_N: the chaser's drag at x when the caller already has it
+  // (the first RK4 stage, at the current state); computed from x otherwise.
+  StateVector derivative(double t, const StateVector& x, const Vec3* chaser_drag_N = nullptr) const;
+  // The chaser's drag at the current state (zero in CW truth or with drag
+  // off), evaluated once per tick: the IMU's specific force in sense() and
+  // the first RK4 stage of step() need the same number.
+  const Vec3& chaser_drag_N();
   Vec3 disturbance_torque_B();  // at the current state, held over the step
   Vec3 sun_position_cached();
 
@@ -208,6 +214,8 @@ class World {
   WheelValues wheel_rate_;
   Vec3 srp_force_C_N_ = Vec3::Zero();
   Vec3 srp_accel_T_N_ = Vec3::Zero();
+  bool chaser_drag_valid_ = false;  // chaser_drag_N_ is at the current state
+  Vec3 chaser_drag_N_ = Vec3::Zero();
   bool sun_valid_ = false;
   double sun_time_s_ = 0.0;
   Vec3 sun_N_ = Vec3::Zero();
