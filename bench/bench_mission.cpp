@@ -41,7 +41,10 @@ void BM_SenseAndFlightSoftwareStep(benchmark::State& state) {
 }
 BENCHMARK(BM_SenseAndFlightSoftwareStep);
 
-// The sensor suite's share of a step: sense() with and without the sensors.
+// The sensor suite's share of a step: sense() with and without the sensors
+// (each iteration also steps the truth, so the difference of the two is the
+// sensors' cost; the chaser's drag at the current state is shared by the
+// IMU and the first RK4 stage).
 void BM_Sense(benchmark::State& state) {
   rvd::Scenario s = rvd::load_scenario(kNominal, {});
   s.world.sensors.enabled = state.range(0) != 0;
@@ -53,6 +56,61 @@ void BM_Sense(benchmark::State& state) {
   state.SetLabel(state.range(0) ? "sensors on" : "sensors off");
 }
 BENCHMARK(BM_Sense)->Arg(0)->Arg(1);
+
+// SensorSuite::sample alone, one call per base step, on the truth of the
+// nominal initial state (radio finder in range, lidar and camera not yet):
+// the whole suite, or one sensor at its nominal rate with the others slowed
+// to one sample at tick 0 (their per-tick bookkeeping is still counted).
+// Time per iteration is the cost per 10 ms base step.
+enum SuiteCase { kSuiteAll, kGps, kImu, kStarTracker, kRadioFinder, kLidar, kCamera, kSuiteOff };
+const char* const kSuiteCaseNames[] = {
+    "whole suite",         "gps (1 Hz)",   "imu (100 Hz)",  "star tracker (10 Hz)",
+    "radio finder (1 Hz)", "lidar (1 Hz)", "camera (1 Hz)", "suite disabled"};
+
+void BM_SensorSuite(benchmark::State& state) {
+  const auto which = static_cast<SuiteCase>(state.range(0));
+  const rvd::Scenario s = rvd::load_scenario(kNominal, {});
+  rvd::SensorSuiteParams p = s.world.sensors;
+  p.enabled = which != kSuiteOff;
+  rvd::SensorTiming* timings[] = {nullptr,
+                                  &p.gps.timing,
+                                  &p.imu.timing,
+                                  &p.star_tracker.timing,
+                                  &p.radio_finder.timing,
+                                  &p.lidar.timing,
+                                  &p.camera.timing};
+  if (which != kSuiteAll && which != kSuiteOff) {
+    for (int i = kGps; i <= kCamera; ++i) {
+      if (i == which) continue;
+      timings[i]->period_ticks = rvd::Ticks{1} << 50;  // only the sample at tick 0
+      timings[i]->phase_ticks = 0;
+    }
+  }
+  const rvd::World world(s.world);
+  const rvd::TruthState& t = world.truth();
+  rvd::SensorTruthInputs in;
+  in.rv_CN_N = t.rv_CN_N;
+  in.q_NB = t.q_NB;
+  in.omega_BN_B = t.omega_BN_B;
+  in.omega_dot_BN_B = rvd::Vec3(1e-6, -2e-6, 3e-6);
+  in.a_ng_B = rvd::Vec3(2e-3, -1e-7, 5e-8);  // a thruster pair firing, plus drag
+  in.r_com_BG_m = s.world.chaser.com_BG_m;
+  in.r_TC_B = -(t.q_HB.conjugate() * t.r_CT_H);
+  in.q_BT = t.q_HB.conjugate() * t.q_HT;
+  rvd::SensorSuite suite(p, s.world.seed, rvd::epoch_from_utc(s.world.epoch_utc));
+  rvd::SensorFrame frame;
+  rvd::Ticks k = 0;
+  for (auto _ : state) {
+    in.tick = k;
+    in.time_s = static_cast<double>(k) * s.world.step_s;
+    suite.sample(in, frame);
+    benchmark::DoNotOptimize(frame);
+    benchmark::ClobberMemory();
+    ++k;
+  }
+  state.SetLabel(kSuiteCaseNames[which]);
+}
+BENCHMARK(BM_SensorSuite)->DenseRange(kSuiteAll, kSuiteOff);
 
 void BM_NominalMission(benchmark::State& state) {
   const rvd::Scenario s = rvd::load_scenario(kNominal, {});
