@@ -188,29 +188,13 @@ struct AdcConverter {
 };
 AdcConverter make_adc_converter(const AdcParams& adc);
 
-// std::round (halves away from zero, the sign of zero kept), inline: the
-// converters round six values per IMU sample and the library call costs
-// more than the rounding.
-inline double round_half_away(double v) {
-  if (!(std::abs(v) < 0x1p52)) return std::round(v);                   // already whole, or NaN
-  const double t = static_cast<double>(static_cast<std::int64_t>(v));  // towards zero, exact
-  const double f = v - t;                                              // exact
-  double r = t;
-  if (f >= 0.5) {
-    r += 1.0;
-  } else if (f <= -0.5) {
-    r -= 1.0;
-  }
-  return std::copysign(r, v);
-}
-
 inline double adc_convert(const AdcConverter& c, double x) {
   const double y = std::clamp(x, -c.full_scale, c.full_scale);
   if (c.bits == 0) return y;
   // Round to the nearest code (a real converter's code, not the C cast of
   // the thesis' Eq. 3.83, which truncates towards zero and so biases every
   // output by up to one LSB towards zero).
-  const double code = std::clamp(round_half_away(y / c.lsb), -c.top, c.top - 1.0);
+  const double code = std::clamp(std::round(y / c.lsb), -c.top, c.top - 1.0);
   return code * c.lsb;
 }
 

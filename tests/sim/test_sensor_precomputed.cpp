@@ -26,39 +26,6 @@ bool same_bits(const Vec3& a, const Vec3& b) {
   return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
 }
 
-TEST(SensorPrecomputedTest, RoundHalfAwayIsStdRound) {
-  std::vector<double> v = {0.0,
-                           -0.0,
-                           0.5,
-                           -0.5,
-                           1.5,
-                           -1.5,
-                           2.5,
-                           -2.5,
-                           0.49999999999999994,
-                           -0.49999999999999994,
-                           0.3,
-                           -0.3,
-                           1e-300,
-                           -1e-300,
-                           0x1p52 - 0.5,
-                           -(0x1p52 - 0.5),
-                           0x1p51 + 0.5,
-                           0x1p52,
-                           -0x1p53,
-                           1e300,
-                           std::numeric_limits<double>::infinity(),
-                           -std::numeric_limits<double>::infinity()};
-  Rng rng(7, "round");
-  for (int i = 0; i < 200000; ++i) {
-    const double scale = std::ldexp(1.0, static_cast<int>(rng.uniform(-10.0, 60.0)));
-    v.push_back(rng.uniform(-1.0, 1.0) * scale);
-    v.push_back(std::floor(rng.uniform(-1e6, 1e6)) + 0.5);  // exact halves
-  }
-  for (double x : v) EXPECT_TRUE(same_bits(round_half_away(x), std::round(x))) << x;
-  EXPECT_TRUE(std::isnan(round_half_away(std::numeric_limits<double>::quiet_NaN())));
-}
-
 TEST(SensorPrecomputedTest, AdcConverterMatchesAdcConvert) {
   Rng rng(11, "adc");
   for (const AdcParams adc :
