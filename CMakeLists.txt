@@ -54,6 +54,11 @@ add_executable(rvdsim ${app_sources})
 target_link_libraries(rvdsim PRIVATE rvd_mission CLI11::CLI11)
 target_compile_definitions(rvdsim PRIVATE RVDSIM_DEFAULT_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
+# The flight software as its own process (docs/link.md). It links the mission
+# library for the scenario loader; it runs only the flight software.
+add_executable(rvdgnc apps/rvdgnc/main.cpp)
+target_link_libraries(rvdgnc PRIVATE rvd_mission CLI11::CLI11)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

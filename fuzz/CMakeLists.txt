@@ -6,7 +6,7 @@
 # Regenerates the committed seed corpus (not part of the default build):
 #   ninja fuzz_make_seeds && fuzz/fuzz_make_seeds <source>/fuzz/corpus/packet_stream
 add_executable(fuzz_make_seeds EXCLUDE_FROM_ALL make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE rvd_link)
+target_link_libraries(fuzz_make_seeds PRIVATE rvd_gnc)
 
 find_program(RVDSIM_FUZZ_CXX NAMES clang++ clang++-16 clang++-15 clang++-14)
 if(NOT RVDSIM_FUZZ_CXX)
@@ -39,7 +39,9 @@ if(NOT RVDSIM_FUZZ_WORKS)
 endif()
 message(STATUS "fuzz: building libFuzzer targets with ${RVDSIM_FUZZ_CXX}")
 
-# The link sources are plain C++ plus Eigen headers (frames.h); nothing to link.
+# The link sources are plain C++ plus Eigen headers (frames.h); nothing to
+# link. The GNC housekeeping codec (gnc/housekeeping.cpp) is link code next
+# to its gnc type and needs only headers too.
 set(include_flags -I${PROJECT_SOURCE_DIR}/src)
 get_target_property(eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 foreach(dir IN LISTS eigen_dirs)
@@ -52,10 +54,12 @@ set(fuzz_sources
   ${link_dir}/crc16.cpp
   ${link_dir}/ccsds.cpp
   ${link_dir}/packet_stream.cpp
-  ${link_dir}/messages.cpp)
+  ${link_dir}/messages.cpp
+  ${PROJECT_SOURCE_DIR}/src/gnc/housekeeping.cpp)
 # One clang++ call compiles every source, so there is no per-object depfile:
 # depend on every header those sources can include instead.
-file(GLOB fuzz_headers CONFIGURE_DEPENDS ${link_dir}/*.h ${PROJECT_SOURCE_DIR}/src/common/*.h)
+file(GLOB fuzz_headers CONFIGURE_DEPENDS ${link_dir}/*.h ${PROJECT_SOURCE_DIR}/src/common/*.h
+     ${PROJECT_SOURCE_DIR}/src/gnc/*.h)
 
 set(fuzz_bin ${CMAKE_CURRENT_BINARY_DIR}/packet_stream_fuzzer)
 add_custom_command(

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gnc/housekeeping.h"
 #include "link/messages.h"
 
 namespace {
@@ -105,8 +106,16 @@ int main(int argc, char** argv) {
   c.wheel_count = 4;
   c.wheel_torque_Nm = {0.01, 0.0, -0.01, 0.002};
   c.valve_open[2] = true;
+  rvd::GncTelemetry g;
+  g.r_est_H = rvd::Vec3(-30000.0, 0.0, 3000.0);
+  g.nav_valid = true;
+  rvd::write_gnc_housekeeping(fsw, g, kStep);
   write_command_answer(fsw, c, kStep);
   c.tick = 1;
+  g.tick = 1;
+  g.phase = rvd::Phase::kOrbitRaising;
+  write_gnc_event(fsw, GncEventMessage{1, "phase free_drift -> orbit_raising: at S1"}, kStep);
+  rvd::write_gnc_housekeeping(fsw, g, kStep);
   write_command_answer(fsw, c, kStep);
   const Bytes telecommands = fsw.take();
 

@@ -23,6 +23,7 @@
 #include <span>
 
 #include "common/error.h"
+#include "gnc/housekeeping.h"
 #include "link/messages.h"
 #include "link/packet_stream.h"
 
@@ -54,6 +55,13 @@ void handle(Side& side, const Packet& p) {
     if (side.simulator) {
       if (p.apid == apid::kHandshakeAnswer) {
         side.step_s = read_handshake(p).step_s;
+      } else if (p.apid == apid::kGncEvent) {
+        read_gnc_event(p, decode_gnc_event(p.user_data).tick, side.step_s);
+      } else if (p.apid == apid::kGncHousekeeping) {
+        rvd::link::ByteReader r(p.user_data, "housekeeping");
+        rvd::GncTelemetry t;
+        rvd::decode(r, t);
+        rvd::read_gnc_housekeeping(p, t.tick, side.step_s);
       } else {
         const rvd::CommandFrame c = decode_command_answer(p.user_data);
         read_command_answer(p, c.tick, side.step_s);

@@ -45,3 +45,19 @@ add_test(NAME cli.short_run_with_plots
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_run.sh $<TARGET_FILE:rvdsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bad_override_type cli.missing_key_in_file cli.unknown_key_in_file cli.missing_file
   cli.out_of_range cli.short_run_with_plots PROPERTIES TIMEOUT 300)
+
+# The flight software over TCP (docs/link.md): the same run folder in process,
+# over --link tcp and as two processes; link errors end both programs
+# cleanly; the Python example client holds a station-keeping point. Every
+# step of the scripts is bounded by `timeout` and by the programs' own
+# link timeouts.
+add_test(NAME cli.link_equivalence
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/link_equivalence.sh $<TARGET_FILE:rvdsim>
+          $<TARGET_FILE:rvdgnc> ${nominal})
+add_test(NAME cli.link_errors
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/link_errors.sh ${expect} $<TARGET_FILE:rvdsim>
+          $<TARGET_FILE:rvdgnc> ${nominal})
+add_test(NAME cli.example_client
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_client.sh $<TARGET_FILE:rvdsim>
+          ${PROJECT_SOURCE_DIR} ${nominal})
+set_tests_properties(cli.link_equivalence cli.link_errors cli.example_client PROPERTIES TIMEOUT 120)

@@ -1,6 +1,10 @@
-// rvdsim: command-line front end. `rvdsim run SCENARIO` runs one mission in
-// one process and writes the run folder.
+// rvdsim: command-line front end. `rvdsim run SCENARIO` runs one mission and
+// writes the run folder, with the flight software in this process or (--link
+// tcp) over a loopback TCP link; `rvdsim serve SCENARIO` is the simulator
+// alone, a TCP server for a flight-software client such as rvdgnc
+// (docs/link.md).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,13 +13,15 @@
 #include <vector>
 
 #include "common/error.h"
+#include "link/tcp.h"
+#include "mission/link_run.h"
 #include "mission/run.h"
 #include "mission/scenario.h"
 
 namespace {
 
-void print_summary(const rvd::RunResult& r, const std::string& dir) {
-  std::printf("rvdsim run: %s\n", r.docked ? "DOCKED" : "NOT DOCKED");
+void print_summary(const char* command, const rvd::RunResult& r, const std::string& dir) {
+  std::printf("rvdsim %s: %s\n", command, r.docked ? "DOCKED" : "NOT DOCKED");
   std::printf("  end reason        %s at t = %.1f s\n", r.end_reason.c_str(), r.sim_time_s);
   std::printf("  propellant        %.3f kg   delta-V %.4f m/s\n", r.propellant_kg, r.delta_v_mps);
   if (r.contact.happened) {
@@ -58,6 +64,10 @@ int make_plots(const std::string& dir) {
   return 0;
 }
 
+rvd::link::Millis millis_of(double seconds) {
+  return rvd::link::Millis(static_cast<rvd::link::Millis::rep>(std::ceil(seconds * 1000.0)));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,19 +85,63 @@ int main(int argc, char** argv) {
       ->take_all()
       ->allow_extra_args(false);
   run->add_flag("--no-plot", no_plot, "do not make the plots");
+  std::string link_mode = "inproc";
+  run->add_option("--link", link_mode,
+                  "inproc: flight software in this process; tcp: in a second thread over a "
+                  "loopback TCP link (the same run folder)")
+      ->check(CLI::IsMember({"inproc", "tcp"}));
+  bool lockstep = false;
+  double timeout_s = 10.0;
+  double connect_timeout_s = 60.0;
+  auto link_options = [&](CLI::App* cmd) {
+    cmd->add_flag("--lockstep", lockstep,
+                  "over TCP: wait for every answer before the next step (no pipelining)");
+    cmd->add_option("--timeout", timeout_s, "seconds to wait for the peer once connected")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--connect-timeout", connect_timeout_s,
+                    "seconds to wait for the flight software to connect")
+        ->check(CLI::PositiveNumber);
+  };
+  link_options(run);
+
+  CLI::App* serve = app.add_subcommand(
+      "serve", "simulator only: serve one flight-software client (rvdgnc) over TCP");
+  serve->add_option("scenario", scenario_file, "scenario YAML file")->required();
+  serve->add_option("-o,--output", output_dir, "run folder (default out/<scenario name>)");
+  serve->add_option("--set", overrides, "override a scenario key: path.to.key=value")
+      ->take_all()
+      ->allow_extra_args(false);
+  int port = 0;
+  serve->add_option("--port", port, "TCP port on 127.0.0.1 (0: any free port, printed)")
+      ->check(CLI::Range(0, 65535));
+  link_options(serve);
 
   CLI11_PARSE(app, argc, argv);
 
   try {
+    const rvd::Scenario scenario = rvd::load_scenario(scenario_file, overrides);
+    if (output_dir.empty()) {
+      output_dir = "out/" + std::filesystem::path(scenario_file).stem().string();
+    }
+    rvd::RunOptions options{output_dir, !lockstep};
+    const rvd::LinkOptions link{millis_of(timeout_s), millis_of(connect_timeout_s)};
     if (run->parsed()) {
-      const rvd::Scenario scenario = rvd::load_scenario(scenario_file, overrides);
-      if (output_dir.empty()) {
-        output_dir = "out/" + std::filesystem::path(scenario_file).stem().string();
-      }
-      const rvd::RunResult result = rvd::run_mission(scenario, {output_dir});
+      const rvd::RunResult result = link_mode == "tcp"
+                                        ? rvd::run_mission_loopback(scenario, options, link)
+                                        : rvd::run_mission(scenario, options);
       int rc = no_plot ? 0 : make_plots(output_dir);
-      print_summary(result, output_dir);
+      print_summary("run", result, output_dir);
       return rc;
+    }
+    if (serve->parsed()) {
+      rvd::link::TcpServer server(static_cast<std::uint16_t>(port));
+      // One parsable line, flushed at once: a script or test starting the
+      // client reads the port from it.
+      std::printf("rvdsim serve: listening on %s\n", server.address().c_str());
+      std::fflush(stdout);
+      const rvd::RunResult result = rvd::serve_mission(scenario, options, server, link);
+      print_summary("serve", result, output_dir);
+      return 0;
     }
   } catch (const rvd::ConfigError& e) {
     std::fprintf(stderr, "rvdsim: %s\n", e.what());

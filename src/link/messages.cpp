@@ -29,12 +29,6 @@ std::string time_string(SimTime t) {
   return buf;
 }
 
-// "command answer (APID 0x211, count 4)": how packets are named in errors.
-std::string packet_name(const Packet& p) {
-  return std::string(apid_name(p.apid)) + " (APID " + apid_string(p.apid) + ", count " +
-         std::to_string(p.sequence_count) + ")";
-}
-
 void put_vec3(ByteWriter& w, const Vec3& v) {
   for (int i = 0; i < 3; ++i) w.put_f64(v[i]);
 }
@@ -103,18 +97,6 @@ void put_tick(ByteWriter& w, Ticks tick, const char* what) {
   w.put_u64(static_cast<std::uint64_t>(tick));
 }
 
-// The header time must be the step time; one unit of 2^-32 s of slack lets
-// a peer with a different (correct) rounding through.
-void check_step_time(const Packet& p, Ticks tick, double step_s) {
-  const SimTime expected = step_time(tick, step_s);
-  const std::uint64_t got = to_fraction_count(p.time);
-  const std::uint64_t want = to_fraction_count(expected);
-  if ((got > want ? got - want : want - got) > 1) {
-    throw RuntimeError(packet_name(p) + " for tick " + std::to_string(tick) + ": header time " +
-                       time_string(p.time) + ", tick x step gives " + time_string(expected));
-  }
-}
-
 template <class Encode>
 std::vector<std::uint8_t> encode_fixed(std::size_t bytes, const char* what,
                                        Encode&& encode_fields) {
@@ -150,6 +132,23 @@ constexpr std::array kSensorChannels = {
 
 }  // namespace
 
+std::string packet_name(const Packet& p) {
+  return std::string(apid_name(p.apid)) + " (APID " + apid_string(p.apid) + ", count " +
+         std::to_string(p.sequence_count) + ")";
+}
+
+// The header time must be the step time; one unit of 2^-32 s of slack lets
+// a peer with a different (correct) rounding through.
+void check_step_time(const Packet& p, Ticks tick, double step_s) {
+  const SimTime expected = step_time(tick, step_s);
+  const std::uint64_t got = to_fraction_count(p.time);
+  const std::uint64_t want = to_fraction_count(expected);
+  if ((got > want ? got - want : want - got) > 1) {
+    throw RuntimeError(packet_name(p) + " for tick " + std::to_string(tick) + ": header time " +
+                       time_string(p.time) + ", tick x step gives " + time_string(expected));
+  }
+}
+
 const char* apid_name(std::uint16_t id) {
   switch (id) {
     case apid::kHandshake:
@@ -162,6 +161,10 @@ const char* apid_name(std::uint16_t id) {
       return "handshake answer";
     case apid::kCommandAnswer:
       return "command answer";
+    case apid::kGncHousekeeping:
+      return "GNC housekeeping";
+    case apid::kGncEvent:
+      return "GNC event";
     default:
       break;
   }
@@ -428,6 +431,34 @@ Bye decode_bye(std::span<const std::uint8_t> payload) {
   return b;
 }
 
+std::vector<std::uint8_t> encode_gnc_event(const GncEventMessage& e) {
+  if (e.text.size() > kMaxEventTextBytes) {
+    throw RuntimeError("GNC event: text of " + std::to_string(e.text.size()) +
+                       " bytes exceeds the " + std::to_string(kMaxEventTextBytes) + "-byte limit");
+  }
+  ByteWriter w(kGncEventFixedBytes + e.text.size(), "GNC event");
+  put_tick(w, e.tick, "GNC event");
+  w.put_u16(static_cast<std::uint16_t>(e.text.size()));
+  w.put_bytes(std::span(reinterpret_cast<const std::uint8_t*>(e.text.data()), e.text.size()));
+  return w.take();
+}
+
+GncEventMessage decode_gnc_event(std::span<const std::uint8_t> payload) {
+  ByteReader r(payload, "GNC event payload");
+  GncEventMessage e;
+  e.tick = get_tick(r, "tick");
+  const std::size_t n = r.get_u16();
+  if (n > kMaxEventTextBytes) {
+    throw RuntimeError("GNC event payload: text length " + std::to_string(n) +
+                       " at byte offset 8 exceeds the " + std::to_string(kMaxEventTextBytes) +
+                       "-byte limit");
+  }
+  const auto text = r.get_bytes(n);
+  e.text.assign(text.begin(), text.end());
+  r.expect_end();
+  return e;
+}
+
 // --- Stream set-up -----------------------------------------------------------
 
 std::vector<std::uint16_t> simulator_apids() {
@@ -437,7 +468,7 @@ std::vector<std::uint16_t> simulator_apids() {
 }
 
 std::vector<std::uint16_t> flight_software_apids() {
-  return {apid::kHandshakeAnswer, apid::kCommandAnswer};
+  return {apid::kHandshakeAnswer, apid::kCommandAnswer, apid::kGncHousekeeping, apid::kGncEvent};
 }
 
 PacketStreamConfig flight_software_reader_config() {
@@ -515,6 +546,10 @@ void write_bye(PacketStreamWriter& out, const Bye& b, double step_s) {
   out.append(apid::kBye, step_time(b.final_tick, step_s), encode_bye(b));
 }
 
+void write_gnc_event(PacketStreamWriter& out, const GncEventMessage& e, double step_s) {
+  out.append(apid::kGncEvent, step_time(e.tick, step_s), encode_gnc_event(e));
+}
+
 // --- Receiver side -----------------------------------------------------------
 
 Handshake read_handshake(const Packet& p) {
@@ -562,6 +597,19 @@ CommandFrame read_command_answer(const Packet& p, Ticks expected_tick, double st
 Bye read_bye(const Packet& p) {
   if (p.apid != apid::kBye) throw RuntimeError("link: expected bye, got " + packet_name(p));
   return decode_bye(p.user_data);
+}
+
+GncEventMessage read_gnc_event(const Packet& p, Ticks expected_tick, double step_s) {
+  if (p.apid != apid::kGncEvent) {
+    throw RuntimeError("link: expected a GNC event, got " + packet_name(p));
+  }
+  GncEventMessage e = decode_gnc_event(p.user_data);
+  if (e.tick != expected_tick) {
+    throw RuntimeError(packet_name(p) + " is for tick " + std::to_string(e.tick) +
+                       ", expected tick " + std::to_string(expected_tick));
+  }
+  check_step_time(p, e.tick, step_s);
+  return e;
 }
 
 SensorFrameAssembler::SensorFrameAssembler(double step_s)

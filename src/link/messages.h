@@ -9,6 +9,9 @@
 //             that changed since it was last
 //             sent (all of them in the first
 //             step), then the command request   command answer
+//             (at most one step ahead: see
+//             docs/link.md, pipelining)        per step: GNC events (0 or more),
+//                                              GNC housekeeping, command answer
 //   bye
 //
 // Adding a sensor message kind: its struct and SensorFrame member in
@@ -32,7 +35,7 @@ namespace rvd::link {
 
 // Raised on any change of a payload layout, of the APID map or of the step
 // sequence; peers must speak the same version (checked in the handshake).
-inline constexpr std::uint16_t kProtocolVersion = 2;
+inline constexpr std::uint16_t kProtocolVersion = 3;
 
 // The largest packet either end accepts; the largest message today is a
 // handshake with a 255-byte scenario name (298 bytes).
@@ -55,6 +58,10 @@ inline constexpr std::uint16_t kCamera = 0x107;
 // Flight software -> simulator (telecommand).
 inline constexpr std::uint16_t kHandshakeAnswer = 0x210;
 inline constexpr std::uint16_t kCommandAnswer = 0x211;
+// The flight software's telemetry of the step (GncTelemetry; its codec is in
+// gnc/housekeeping.h, next to the type, since the link knows no gnc types).
+inline constexpr std::uint16_t kGncHousekeeping = 0x212;
+inline constexpr std::uint16_t kGncEvent = 0x213;  // one flight-software event, as text
 }  // namespace apid
 
 // "handshake", "ideal navigation", ...; "unknown" for an APID not in the map.
@@ -89,6 +96,17 @@ struct Bye {
   ByeReason reason = ByeReason::kCompleted;
 };
 
+// The text of an event must fit one packet with room to spare.
+inline constexpr std::size_t kMaxEventTextBytes = 900;
+
+// A flight-software event of a step (a phase change, a desaturation, ...),
+// sent before the step's command answer so the simulator's events.log has it
+// in both modes.
+struct GncEventMessage {
+  Ticks tick = 0;    // the step it happened in
+  std::string text;  // bytes, at most kMaxEventTextBytes; not interpreted
+};
+
 // --- Payload codecs ----------------------------------------------------------
 // Decoders throw on a short or long payload and on values the type cannot
 // hold (a sensor status above 3, a wheel count above kMaxWheels, a set spare
@@ -109,6 +127,7 @@ inline constexpr std::size_t kCommandRequestBytes = 8;
 inline constexpr std::size_t kCommandAnswerBytes = 75;
 inline constexpr std::size_t kByeBytes = 9;
 inline constexpr std::size_t kHandshakeFixedBytes = 27;  // plus the scenario name
+inline constexpr std::size_t kGncEventFixedBytes = 10;   // plus the text
 
 void encode(ByteWriter& w, const IdealNavMessage& m);
 void decode(ByteReader& r, IdealNavMessage& m);
@@ -137,6 +156,8 @@ std::vector<std::uint8_t> encode_command_answer(const CommandFrame& c);
 CommandFrame decode_command_answer(std::span<const std::uint8_t> payload);
 std::vector<std::uint8_t> encode_bye(const Bye& b);
 Bye decode_bye(std::span<const std::uint8_t> payload);
+std::vector<std::uint8_t> encode_gnc_event(const GncEventMessage& e);
+GncEventMessage decode_gnc_event(std::span<const std::uint8_t> payload);
 
 // One sensor message kind: where it sits in SensorFrame and how it is coded.
 struct SensorChannel {
@@ -199,6 +220,7 @@ class StepWriter {
 
 void write_command_answer(PacketStreamWriter& out, const CommandFrame& c, double step_s);
 void write_bye(PacketStreamWriter& out, const Bye& b, double step_s);
+void write_gnc_event(PacketStreamWriter& out, const GncEventMessage& e, double step_s);
 
 // --- Receiver side -----------------------------------------------------------
 
@@ -210,6 +232,14 @@ void check_handshake_match(const Handshake& simulator, const Handshake& flight_s
 // A command answer for expected_tick with the matching header time.
 CommandFrame read_command_answer(const Packet& p, Ticks expected_tick, double step_s);
 Bye read_bye(const Packet& p);
+// A GNC event of the step expected_tick, with the matching header time.
+GncEventMessage read_gnc_event(const Packet& p, Ticks expected_tick, double step_s);
+
+// "command answer (APID 0x211, count 4)": how packets are named in errors.
+std::string packet_name(const Packet& p);
+// Throws unless the header time of p is tick * step_s (within one unit of
+// 2^-32 s, for a peer with another correct rounding).
+void check_step_time(const Packet& p, Ticks tick, double step_s);
 
 // Flight-software side, one per connection: collects the sensor packets of
 // a step and returns the SensorFrame when the command request closes it. A

@@ -80,6 +80,9 @@ class PacketStreamWriter {
   const std::vector<std::uint8_t>& pending() const { return out_; }
   // Returns the bytes appended since the last take and clears the buffer.
   std::vector<std::uint8_t> take();
+  // Empties the buffer after its bytes were sent from pending(); unlike
+  // take() it keeps the buffer's memory for the next step.
+  void clear() { out_.clear(); }
 
   PacketType type() const { return type_; }
 

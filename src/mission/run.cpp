@@ -9,56 +9,18 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "common/error.h"
 #include "common/rotation.h"
 #include "gnc/flight_software.h"
 #include "link/status.h"
+#include "mission/csv_writer.h"
+#include "mission/gnc_endpoint.h"
 #include "sim/world.h"
 
 namespace rvd {
 namespace {
-
-// A CSV file written row by row; fields are formatted with %.10g so the same
-// run gives the same bytes.
-class CsvWriter {
- public:
-  CsvWriter() = default;
-  void open(const std::filesystem::path& path, const std::string& header) {
-    out_.open(path, std::ios::binary | std::ios::trunc);
-    if (!out_) throw RuntimeError(path.string() + ": cannot open for writing");
-    out_ << header << '\n';
-  }
-  bool is_open() const { return out_.is_open(); }
-  CsvWriter& field(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return raw(buf);
-  }
-  CsvWriter& field(const std::string& s) { return raw(s); }
-  CsvWriter& vec(const Vec3& v) { return field(v.x()).field(v.y()).field(v.z()); }
-  void end_row() {
-    out_ << line_ << '\n';
-    line_.clear();
-  }
-  void close() {
-    out_.flush();
-    out_.close();
-  }
-
- private:
-  CsvWriter& raw(const std::string& s) {
-    if (!line_.empty()) line_ += ',';
-    line_ += s;
-    return *this;
-  }
-  std::ofstream out_;
-  std::string line_;
-};
-
-std::string xyz(const std::string& stem, const std::string& unit) {
-  return stem + "_x_" + unit + "," + stem + "_y_" + unit + "," + stem + "_z_" + unit;
-}
 
 // Attitude of the body relative to the Hill frame as a 3-2-1 rotation
 // (roll, pitch, yaw) in degrees, for plots and logs.
@@ -84,16 +46,47 @@ std::vector<std::string> envelope_violations(const PortRelative& c, const Dockin
   return v;
 }
 
+// Tells the flight software when the run loop leaves on an exception, so
+// that it stops too instead of waiting for a step that never comes.
+class AbortOnUnwind {
+ public:
+  AbortOnUnwind(GncEndpoint& gnc, const World& world) : gnc_(gnc), world_(world) {}
+  ~AbortOnUnwind() {
+    if (armed_) gnc_.abort(world_.truth().tick);
+  }
+  void disarm() { armed_ = false; }
+
+ private:
+  GncEndpoint& gnc_;
+  const World& world_;
+  bool armed_ = true;
+};
+
 }  // namespace
 
 RunResult run_mission(const Scenario& s, const RunOptions& options) {
+  InProcessGnc gnc(s, options.output_dir);
+  return run_mission(s, options, gnc);
+}
+
+RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint& gnc) {
   const auto wall_start = std::chrono::steady_clock::now();
-  World world(s.world);
-  FlightSoftware fsw(s.gnc);
+  // Pipelined (docs/link.md): the frame of step k+1 goes out before the
+  // answer of step k arrives, which the actuator delay allows, since step k
+  // only uses the command of step k - delay. The world is built with one
+  // step less of delay and the loop holds that step itself (`held` below),
+  // so every model sees the same inputs in the same order as in lockstep:
+  // the same bytes, with the link's round trip overlapped with the work.
+  const bool pipelined =
+      options.pipeline && gnc.can_pipeline() && s.world.actuator_delay_steps >= 1;
+  WorldParams world_params = s.world;
+  if (pipelined) --world_params.actuator_delay_steps;
+  World world(world_params);
+  AbortOnUnwind abort_on_unwind(gnc, world);
   RunResult result;
 
   const bool write = !options.output_dir.empty();
-  CsvWriter truth_csv, gnc_csv, sensors_csv;
+  CsvWriter truth_csv, sensors_csv;
   const bool log_sensors = s.world.sensors.enabled;
   std::ofstream events;
   const std::filesystem::path dir(options.output_dir);
@@ -111,10 +104,6 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
                        xyz("disturbance_torque_B", "Nm") + ",sunlit," + xyz("r_TN_N", "m") + "," +
                        xyz("v_TN_N", "mps") + "," + xyz("r_CN_N", "m") + "," +
                        xyz("v_CN_N", "mps") + ",target_roll_deg,target_pitch_deg,target_yaw_deg");
-    gnc_csv.open(dir / "gnc.csv",
-                 "time_s,phase," + xyz("r_est_H", "m") + "," + xyz("v_est_H", "mps") + "," +
-                     xyz("accel_cmd_H", "mps2") + "," + xyz("force_cmd_B", "N") + "," +
-                     xyz("torque_cmd_B", "Nm") + ",mass_est_kg,s1_x_m,desaturating");
     if (log_sensors) {
       sensors_csv.open(
           dir / "sensors.csv",
@@ -146,24 +135,22 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
   double phase_start_mass = s.world.chaser.mass_kg;
   log_event(0.0, std::string("start: phase ") + phase_name(phase));
 
-  auto log_row = [&](const TruthState& t, const GncTelemetry& g) {
+  // The state before a step and what the actuators did over it; gnc.csv is
+  // the flight software's (GncLog).
+  auto log_row = [&](const TruthState& t, const ActuatorEffort& effort) {
     if (!write) return;
     const Vec3 euler = euler321_deg(t.q_HB);
     truth_csv.field(t.time_s).vec(t.r_CT_H).vec(t.v_CT_H);
     truth_csv.field(t.q_HB.w()).field(t.q_HB.x()).field(t.q_HB.y()).field(t.q_HB.z());
     truth_csv.vec(euler).vec(t.omega_BN_B).vec(world.wheels().momentum_B(t.wheel_momentum_Nms));
     for (int i = 0; i < world.wheel_count(); ++i) truth_csv.field(t.wheel_momentum_Nms[i]);
-    truth_csv.field(t.mass_kg).field(world.propellant_used_kg());
-    truth_csv.vec(world.effort().rcs.force_B).field(world.effort().valves_open);
-    truth_csv.vec(world.effort().disturbance_torque_B).field(t.sunlit ? 1.0 : 0.0);
+    truth_csv.field(t.mass_kg).field(s.world.chaser.mass_kg - t.mass_kg);
+    truth_csv.vec(effort.rcs.force_B).field(effort.valves_open);
+    truth_csv.vec(effort.disturbance_torque_B).field(t.sunlit ? 1.0 : 0.0);
     truth_csv.vec(t.rv_TN_N.head<3>()).vec(t.rv_TN_N.tail<3>());
     truth_csv.vec(t.rv_CN_N.head<3>()).vec(t.rv_CN_N.tail<3>());
     truth_csv.vec(euler321_deg(t.q_HT));
     truth_csv.end_row();
-    gnc_csv.field(t.time_s).field(phase_name(g.phase)).vec(g.r_est_H).vec(g.v_est_H);
-    gnc_csv.vec(g.accel_cmd_H).vec(g.force_cmd_B).vec(g.torque_cmd_B).field(g.mass_est_kg);
-    gnc_csv.field(g.s1_x_m).field(g.desaturating ? 1.0 : 0.0);
-    gnc_csv.end_row();
   };
 
   auto log_sensor_row = [&](const SensorFrame& f) {
@@ -206,45 +193,9 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
 
   result.end_reason = "timeout";
   result.waypoints_H_m.emplace_back("S0", s.world.r0_CT_H_m);
-  for (Ticks k = 0; k < end_tick; ++k) {
-    const SensorFrame frame = world.sense();
-    const CommandFrame cmd = fsw.step(frame);
-    world.actuate(cmd);
-    for (const GncEvent& e : fsw.take_events()) log_event(frame.time_s, "gnc: " + e.text);
-    if (log_sensors) sensor_events(frame);
-
-    const GncTelemetry& g = fsw.telemetry();
-    if (g.phase != phase) {
-      current.end_s = frame.time_s;
-      current.propellant_kg = phase_start_mass - world.truth().mass_kg;
-      current.end_r_CT_H_m = world.truth().r_CT_H;
-      current.end_v_CT_H_mps = world.truth().v_CT_H;
-      result.phases.push_back(current);
-      phase = g.phase;
-      if (phase == Phase::kOrbitRaising)
-        result.waypoints_H_m.emplace_back("S1", world.truth().r_CT_H);
-      current = PhaseRecord{phase_name(phase), frame.time_s};
-      phase_start_mass = world.truth().mass_kg;
-    }
-    if (k % log_every == 0) {
-      log_row(world.truth(), g);
-      log_sensor_row(frame);
-    }
-
-    // Delta-V: propellant-equivalent (each thruster's |F_i| / m, what the
-    // ideal plan of thesis §3.1.1 counts axis by axis) and net (|sum F| / m).
-    const double m = world.truth().mass_kg;
-    const double dv = world.effort().rcs.thrust_sum_N / m * dt;
-    const double dv_net = world.effort().rcs.force_B.norm() / m * dt;
-    current.delta_v_mps += dv;
-    current.delta_v_net_mps += dv_net;
-    result.delta_v_mps += dv;
-    result.delta_v_net_mps += dv_net;
-
-    world.step();
-    result.max_wheel_momentum_Nms = std::max(
-        result.max_wheel_momentum_Nms, world.truth().wheel_momentum_Nms.cwiseAbs().maxCoeff());
-
+  // The end of the run after a step, if it ends there: sets the result and
+  // returns the event text, logged after the step's other events.
+  auto check_end = [&]() -> std::optional<std::string> {
     const PortRelative pr = world.port_relative();
     const double t_now = world.truth().time_s;
     if (pr.axial_m <= 0.0) {
@@ -256,24 +207,89 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
       c.inside_envelope = c.violations.empty();
       result.docked = c.inside_envelope;
       result.end_reason = c.inside_envelope ? "contact" : "contact outside envelope";
-      log_event(t_now, std::string("contact: ") + (c.inside_envelope ? "inside" : "OUTSIDE") +
-                           " the envelope");
-      break;
+      return std::string("contact: ") + (c.inside_envelope ? "inside" : "OUTSIDE") +
+             " the envelope";
     }
     if (world.truth().r_CT_H.norm() > s.safety.max_range_m) {
       result.end_reason = "safety: range above safety.max_range_m";
-      log_event(t_now, result.end_reason);
-      break;
+      return result.end_reason;
     }
     if (pr.axial_m < s.safety.corridor_range_m) {
       const double allowed = s.safety.corridor_radius_m +
                              pr.axial_m * std::tan(s.safety.corridor_half_angle_deg * kDegToRad);
       if (pr.lateral_m > allowed) {
         result.end_reason = "safety: outside the approach corridor";
-        log_event(t_now, result.end_reason);
-        break;
+        return result.end_reason;
       }
     }
+    return std::nullopt;
+  };
+
+  SensorFrame frame = world.sense();
+  if (pipelined) gnc.request(frame);
+  CommandFrame held{};  // pipelined: the last answer's command; first the delay line's fill
+  for (Ticks k = 0; k < end_tick; ++k) {
+    GncAnswer answer;
+    if (pipelined) {
+      world.actuate(held);
+    } else {
+      gnc.request(frame);
+      answer = gnc.answer();
+      world.actuate(answer.command);
+    }
+    // The state the step starts from, for the logs and the phase records,
+    // which need the step's answer (pipelined, it arrives after the step).
+    const TruthState truth_k = world.truth();
+    const ActuatorEffort effort_k = world.effort();
+
+    world.step();
+    result.max_wheel_momentum_Nms = std::max(
+        result.max_wheel_momentum_Nms, world.truth().wheel_momentum_Nms.cwiseAbs().maxCoeff());
+    const std::optional<std::string> end = check_end();
+    const bool more = !end && k + 1 < end_tick;
+    SensorFrame next;
+    if (more) next = world.sense();
+    if (pipelined) {
+      if (more) gnc.request(next);
+      answer = gnc.answer();
+      held = answer.command;
+    }
+
+    for (const GncEvent& e : answer.events) log_event(frame.time_s, "gnc: " + e.text);
+    if (log_sensors) sensor_events(frame);
+
+    const GncTelemetry& g = answer.telemetry;
+    if (g.phase != phase) {
+      current.end_s = frame.time_s;
+      current.propellant_kg = phase_start_mass - truth_k.mass_kg;
+      current.end_r_CT_H_m = truth_k.r_CT_H;
+      current.end_v_CT_H_mps = truth_k.v_CT_H;
+      result.phases.push_back(current);
+      phase = g.phase;
+      if (phase == Phase::kOrbitRaising) result.waypoints_H_m.emplace_back("S1", truth_k.r_CT_H);
+      current = PhaseRecord{phase_name(phase), frame.time_s};
+      phase_start_mass = truth_k.mass_kg;
+    }
+    if (k % log_every == 0) {
+      log_row(truth_k, effort_k);
+      log_sensor_row(frame);
+    }
+
+    // Delta-V: propellant-equivalent (each thruster's |F_i| / m, what the
+    // ideal plan of thesis §3.1.1 counts axis by axis) and net (|sum F| / m).
+    const double m = truth_k.mass_kg;
+    const double dv = effort_k.rcs.thrust_sum_N / m * dt;
+    const double dv_net = effort_k.rcs.force_B.norm() / m * dt;
+    current.delta_v_mps += dv;
+    current.delta_v_net_mps += dv_net;
+    result.delta_v_mps += dv;
+    result.delta_v_net_mps += dv_net;
+
+    if (end) {
+      log_event(world.truth().time_s, *end);
+      break;
+    }
+    frame = next;
   }
   const TruthState& t_end = world.truth();
   current.end_s = t_end.time_s;
@@ -281,8 +297,10 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
   current.end_r_CT_H_m = t_end.r_CT_H;
   current.end_v_CT_H_mps = t_end.v_CT_H;
   result.phases.push_back(current);
-  if (write) log_row(t_end, fsw.telemetry());
+  if (write) log_row(t_end, world.effort());
   log_event(t_end.time_s, "end: " + result.end_reason);
+  gnc.finish(t_end.tick);
+  abort_on_unwind.disarm();
 
   result.waypoints_H_m.emplace_back("S2", s.gnc.plan.s2_H_m);
   result.waypoints_H_m.emplace_back("S3", s.gnc.plan.s3_H_m);
@@ -294,7 +312,6 @@ RunResult run_mission(const Scenario& s, const RunOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (write) {
     truth_csv.close();
-    gnc_csv.close();
     if (log_sensors) sensors_csv.close();
     events.close();
     std::ofstream summary(dir / "summary.json", std::ios::binary | std::ios::trunc);

@@ -1,5 +1,7 @@
-// One mission run: the truth world and the flight software in one process,
-// stepped in lockstep, with logs and a summary written to a run folder.
+// One mission run: the truth world and the flight software stepped in
+// lockstep, with logs and a summary written to a run folder. The flight
+// software is in this process or at the other end of a link
+// (mission/gnc_endpoint.h); the run folder has the same bytes either way.
 #pragma once
 
 #include <string>
@@ -47,9 +49,19 @@ struct RunResult {
 
 struct RunOptions {
   std::string output_dir;  // empty: no files written
+  // Over a link, send step k+1 before the answer of step k when the actuator
+  // delay allows it (the same bytes, faster; docs/link.md). false: strict
+  // lockstep, for comparison.
+  bool pipeline = true;
 };
 
+class GncEndpoint;
+
+// The flight software in this process.
 RunResult run_mission(const Scenario& scenario, const RunOptions& options);
+// The flight software behind an endpoint; the endpoint is finished (or
+// aborted, when this throws) on return.
+RunResult run_mission(const Scenario& scenario, const RunOptions& options, GncEndpoint& gnc);
 
 // summary.json text for a result.
 std::string summary_json(const Scenario& scenario, const RunResult& result);

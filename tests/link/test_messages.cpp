@@ -97,7 +97,11 @@ TEST(Messages, ApidMap) {
   EXPECT_EQ(flight_software_reader_config().type, PacketType::kTelemetry);
   EXPECT_EQ(simulator_reader_config().type, PacketType::kTelecommand);
   EXPECT_EQ(simulator_reader_config().known_apids, flight_software_apids());
-  EXPECT_EQ(kProtocolVersion, 2);
+  EXPECT_EQ(apid::kGncHousekeeping, 0x212);
+  EXPECT_EQ(apid::kGncEvent, 0x213);
+  EXPECT_STREQ(apid_name(apid::kGncHousekeeping), "GNC housekeeping");
+  EXPECT_STREQ(apid_name(apid::kGncEvent), "GNC event");
+  EXPECT_EQ(kProtocolVersion, 3);
 }
 
 // --- Sensor message layouts ------------------------------------------------------
@@ -347,7 +351,7 @@ TEST(Messages, HandshakeMatch) {
   Handshake fsw = sim;
   fsw.protocol_version = 9;
   expect_error([&] { check_handshake_match(sim, fsw); },
-               "handshake: flight software speaks protocol version 9, simulator 2");
+               "handshake: flight software speaks protocol version 9, simulator 3");
   fsw = sim;
   fsw.scenario_name = "other";
   expect_error([&] { check_handshake_match(sim, fsw); },
@@ -832,6 +836,52 @@ TEST(Messages, AssemblerErrors) {
                "link: expected a handshake, got ideal navigation (APID 0x100, count 0)");
   expect_error([&] { read_bye(nav); },
                "link: expected bye, got ideal navigation (APID 0x100, count 0)");
+}
+
+}  // namespace
+}  // namespace rvd::link
+
+namespace rvd::link {
+namespace {
+
+TEST(Messages, GncEventLayoutAndErrors) {
+  const GncEventMessage e{0x0102030405060708, "phase free_drift -> orbit_raising"};
+  const std::vector<std::uint8_t> b = encode_gnc_event(e);
+  ASSERT_EQ(b.size(), kGncEventFixedBytes + e.text.size());
+  EXPECT_EQ(b[0], 0x01);
+  EXPECT_EQ(b[7], 0x08);
+  EXPECT_EQ(b[8], 0);
+  EXPECT_EQ(b[9], e.text.size());
+  EXPECT_EQ(b[10], 'p');
+  const GncEventMessage back = decode_gnc_event(b);
+  EXPECT_EQ(back.tick, e.tick);
+  EXPECT_EQ(back.text, e.text);
+
+  test::expect_error(
+      [] {
+        encode_gnc_event(GncEventMessage{0, std::string(901, 'x')});
+      },
+      "GNC event: text of 901 bytes exceeds the 900-byte limit");
+  std::vector<std::uint8_t> longer = b;
+  longer.push_back(0);
+  test::expect_error([&] { decode_gnc_event(longer); },
+                     "GNC event payload: 1 unexpected bytes after byte offset 43");
+  std::vector<std::uint8_t> huge = b;
+  huge[8] = 0x03;
+  huge[9] = 0x85;  // 901
+  test::expect_error([&] { decode_gnc_event(huge); },
+                     "GNC event payload: text length 901 at byte offset 8 exceeds the "
+                     "900-byte limit");
+
+  // Through the stream: read with its tick and time checked.
+  PacketStreamWriter tx(PacketType::kTelecommand);
+  write_gnc_event(tx, GncEventMessage{7, "wheel desaturation started"}, 0.01);
+  PacketStreamReader rx(simulator_reader_config());
+  rx.feed(tx.take());
+  const Packet p = *rx.next();
+  EXPECT_EQ(read_gnc_event(p, 7, 0.01).text, "wheel desaturation started");
+  test::expect_error([&] { read_gnc_event(p, 8, 0.01); },
+                     "GNC event (APID 0x213, count 0) is for tick 7, expected tick 8");
 }
 
 }  // namespace

@@ -1,0 +1,82 @@
+// rvdgnc: the flight software as its own process. It loads the same scenario
+// as the simulator (for its GncParams and the log period), connects to
+// `rvdsim serve`, checks that both run the same scenario (the handshake of
+// docs/link.md) and answers every step until the simulator's bye, writing
+// gnc.csv into the run folder.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "mission/gnc_endpoint.h"
+#include "mission/scenario.h"
+
+namespace {
+
+rvd::link::Millis millis_of(double seconds) {
+  return rvd::link::Millis(static_cast<rvd::link::Millis::rep>(std::ceil(seconds * 1000.0)));
+}
+
+// "127.0.0.1:40123" -> host and port; a ConfigError for anything else.
+void parse_endpoint(const std::string& text, std::string& host, std::uint16_t& port) {
+  const std::size_t colon = text.rfind(':');
+  const std::string bad = "--connect " + text + ": expected HOST:PORT, e.g. 127.0.0.1:40123";
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) {
+    throw rvd::ConfigError(bad);
+  }
+  host = text.substr(0, colon);
+  const std::string digits = text.substr(colon + 1);
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 5) {
+    throw rvd::ConfigError(bad);
+  }
+  const long p = std::stol(digits);
+  if (p < 1 || p > 65535) throw rvd::ConfigError("--connect " + text + ": port must be 1-65535");
+  port = static_cast<std::uint16_t>(p);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rvdgnc: rvdsim flight software, a TCP client of `rvdsim serve`"};
+  std::string endpoint;
+  std::string scenario_file;
+  std::string output_dir;
+  std::vector<std::string> overrides;
+  double timeout_s = 10.0;
+  double connect_timeout_s = 60.0;
+  app.add_option("--connect", endpoint, "the simulator's HOST:PORT")->required();
+  app.add_option("scenario", scenario_file, "scenario YAML file (the simulator's)")->required();
+  app.add_option("--set", overrides, "override a scenario key: path.to.key=value")
+      ->take_all()
+      ->allow_extra_args(false);
+  app.add_option("-o,--output", output_dir, "run folder for gnc.csv (default out/<scenario name>)");
+  app.add_option("--timeout", timeout_s, "seconds to wait for the simulator once connected")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--connect-timeout", connect_timeout_s,
+                 "seconds to keep trying to connect (the simulator may start later)")
+      ->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    rvd::GncClientOptions o;
+    parse_endpoint(endpoint, o.host, o.port);
+    const rvd::Scenario scenario = rvd::load_scenario(scenario_file, overrides);
+    o.output_dir = output_dir.empty()
+                       ? "out/" + std::filesystem::path(scenario_file).stem().string()
+                       : output_dir;
+    o.link = {millis_of(timeout_s), millis_of(connect_timeout_s)};
+    const rvd::Ticks steps = rvd::run_flight_software_client(scenario, o);
+    std::printf("rvdgnc: %lld steps answered; gnc.csv in %s\n", static_cast<long long>(steps),
+                o.output_dir.c_str());
+    return 0;
+  } catch (const rvd::ConfigError& e) {
+    std::fprintf(stderr, "rvdgnc: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rvdgnc: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,115 @@
+#include "gnc/housekeeping.h"
+
+#include <limits>
+#include <string>
+
+#include "common/error.h"
+#include "link/messages.h"
+
+namespace rvd {
+
+namespace {
+
+// A reminder, not a layout rule: when GncTelemetry gains or loses a field,
+// decide whether it crosses the link, update encode()/decode(), the byte
+// count, the protocol version and docs/link.md, then this number.
+static_assert(sizeof(GncTelemetry) == 160,
+              "GncTelemetry changed: extend the housekeeping codec (gnc/housekeeping.h)");
+
+constexpr std::uint8_t kFlagNavValid = 1u << 0;
+constexpr std::uint8_t kFlagDesaturating = 1u << 1;
+constexpr std::uint8_t kFlagInsideCone = 1u << 2;
+constexpr std::uint8_t kFlagMask = kFlagNavValid | kFlagDesaturating | kFlagInsideCone;
+
+void put_vec3(link::ByteWriter& w, const Vec3& v) {
+  for (int i = 0; i < 3; ++i) w.put_f64(v[i]);
+}
+
+Vec3 get_vec3(link::ByteReader& r) {
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) v[i] = r.get_f64();
+  return v;
+}
+
+}  // namespace
+
+void encode(link::ByteWriter& w, const GncTelemetry& t) {
+  if (t.tick < 0)
+    throw RuntimeError(w.what() + ": tick " + std::to_string(t.tick) + " is negative");
+  const auto phase = static_cast<int>(t.phase);
+  if (phase < 0 || phase >= static_cast<int>(Phase::kCount)) {
+    throw RuntimeError(w.what() + ": phase " + std::to_string(phase) + " is not a phase");
+  }
+  w.put_u64(static_cast<std::uint64_t>(t.tick));
+  w.put_u8(static_cast<std::uint8_t>(phase));
+  std::uint8_t flags = 0;
+  if (t.nav_valid) flags |= kFlagNavValid;
+  if (t.desaturating) flags |= kFlagDesaturating;
+  if (t.inside_cone) flags |= kFlagInsideCone;
+  w.put_u8(flags);
+  put_vec3(w, t.r_est_H);
+  put_vec3(w, t.v_est_H);
+  put_vec3(w, t.accel_cmd_H);
+  put_vec3(w, t.force_cmd_B);
+  put_vec3(w, t.torque_cmd_B);
+  w.put_f64(t.mass_est_kg);
+  w.put_f64(t.s1_x_m);
+}
+
+void decode(link::ByteReader& r, GncTelemetry& t) {
+  const std::uint64_t tick = r.get_u64();
+  if (tick > static_cast<std::uint64_t>(std::numeric_limits<Ticks>::max())) {
+    throw RuntimeError(r.what() + ": tick " + std::to_string(tick) + " is beyond the tick range");
+  }
+  t.tick = static_cast<Ticks>(tick);
+  const std::uint8_t phase = r.get_u8();
+  if (phase >= static_cast<std::uint8_t>(Phase::kCount)) {
+    throw RuntimeError(r.what() + ": phase " + std::to_string(phase) +
+                       " at byte offset 8 is not a phase (0-" +
+                       std::to_string(static_cast<int>(Phase::kCount) - 1) + ")");
+  }
+  t.phase = static_cast<Phase>(phase);
+  const std::uint8_t flags = r.get_u8();
+  if (flags & ~kFlagMask) {
+    throw RuntimeError(r.what() + ": flags " + std::to_string(flags) +
+                       " at byte offset 9 set a bit above bit 2");
+  }
+  t.nav_valid = flags & kFlagNavValid;
+  t.desaturating = flags & kFlagDesaturating;
+  t.inside_cone = flags & kFlagInsideCone;
+  t.r_est_H = get_vec3(r);
+  t.v_est_H = get_vec3(r);
+  t.accel_cmd_H = get_vec3(r);
+  t.force_cmd_B = get_vec3(r);
+  t.torque_cmd_B = get_vec3(r);
+  t.mass_est_kg = r.get_f64();
+  t.s1_x_m = r.get_f64();
+}
+
+void write_gnc_housekeeping(link::PacketStreamWriter& out, const GncTelemetry& t, double step_s) {
+  link::ByteWriter w(kGncHousekeepingBytes, "GNC housekeeping");
+  encode(w, t);
+  if (w.size() != kGncHousekeepingBytes) {
+    throw RuntimeError("GNC housekeeping codec wrote " + std::to_string(w.size()) +
+                       " bytes, its layout has " + std::to_string(kGncHousekeepingBytes));
+  }
+  out.append(link::apid::kGncHousekeeping, link::step_time(t.tick, step_s), w.bytes());
+}
+
+GncTelemetry read_gnc_housekeeping(const link::Packet& p, Ticks expected_tick, double step_s) {
+  if (p.apid != link::apid::kGncHousekeeping) {
+    throw RuntimeError("link: expected GNC housekeeping, got " + link::packet_name(p));
+  }
+  link::ByteReader r(p.user_data, [&p] { return link::packet_name(p) + " payload"; });
+  GncTelemetry t;
+  decode(r, t);
+  r.expect_end();
+  if (t.tick != expected_tick) {
+    throw RuntimeError(link::packet_name(p) + " is for tick " + std::to_string(t.tick) +
+                       ", expected tick " + std::to_string(expected_tick));
+  }
+  link::check_step_time(p, t.tick, step_s);
+  return t;
+}
+
+}  // namespace rvd

@@ -1,0 +1,238 @@
+#include "mission/gnc_endpoint.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "common/error.h"
+#include "gnc/housekeeping.h"
+
+namespace rvd {
+
+namespace {
+
+// 64-bit FNV-1a: small, stable across platforms and releases, enough to tell
+// two scenario texts apart (it is an identity check, not a security one).
+std::uint64_t fnv1a64(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+// Closing after an error: the peer may be gone already, so do not wait long.
+constexpr link::Millis kAbortWait{1000};
+
+// Any number of events per step is allowed, but not without bound.
+constexpr std::size_t kMaxEventsPerStep = 1000;
+
+}  // namespace
+
+Ticks log_period_ticks(const Scenario& s) {
+  return static_cast<Ticks>(std::llround(1.0 / (s.run.log_rate_hz * s.world.step_s)));
+}
+
+// --- FlightSoftwareHost ------------------------------------------------------
+
+FlightSoftwareHost::FlightSoftwareHost(const Scenario& s, const std::string& output_dir)
+    : fsw_(s.gnc) {
+  if (!output_dir.empty()) {
+    std::filesystem::create_directories(output_dir);
+    log_ = GncLog(output_dir, s.world.step_s, log_period_ticks(s));
+  }
+}
+
+GncAnswer FlightSoftwareHost::step(const SensorFrame& frame) {
+  GncAnswer a;
+  a.command = fsw_.step(frame);
+  a.telemetry = fsw_.telemetry();
+  a.events = fsw_.take_events();
+  log_.step(frame, a.telemetry);
+  return a;
+}
+
+void FlightSoftwareHost::finish(Ticks final_tick) {
+  log_.finish(final_tick, fsw_.telemetry());
+}
+
+// --- InProcessGnc ------------------------------------------------------------
+
+InProcessGnc::InProcessGnc(const Scenario& s, const std::string& output_dir)
+    : host_(s, output_dir) {}
+
+void InProcessGnc::request(const SensorFrame& frame) {
+  answers_.push_back(host_.step(frame));
+}
+
+GncAnswer InProcessGnc::answer() {
+  if (answers_.empty()) throw RuntimeError("in-process gnc: answer without a request");
+  GncAnswer a = std::move(answers_.front());
+  answers_.pop_front();
+  return a;
+}
+
+void InProcessGnc::finish(Ticks final_tick) {
+  host_.finish(final_tick);
+}
+
+// --- Identity ----------------------------------------------------------------
+
+link::Handshake link_identity(const Scenario& s) {
+  link::Handshake h;
+  h.scenario_name = std::filesystem::path(s.name).stem().string();
+  if (h.scenario_name.size() > link::kMaxScenarioNameBytes) {
+    h.scenario_name.resize(link::kMaxScenarioNameBytes);
+  }
+  h.scenario_hash = fnv1a64(s.resolved_yaml);
+  h.step_s = s.world.step_s;
+  h.seed = s.run.seed;
+  return h;
+}
+
+// --- RemoteGnc ---------------------------------------------------------------
+
+RemoteGnc::RemoteGnc(link::TcpConnection connection, const link::Handshake& identity,
+                     const LinkOptions& options)
+    : connection_(std::move(connection)),
+      options_(options),
+      step_s_(identity.step_s),
+      rx_(link::simulator_reader_config()),
+      step_writer_(identity.step_s) {
+  link::write_handshake(tx_, identity);
+  connection_.send_all(tx_.take(), options_.timeout, "handshake");
+  const link::Handshake answer = link::read_handshake(
+      link::receive_packet(connection_, rx_, options_.timeout, "handshake answer"));
+  link::check_handshake_match(identity, answer);
+}
+
+void RemoteGnc::request(const SensorFrame& frame) {
+  step_writer_.write(tx_, frame);
+  connection_.send_all(tx_.pending(), options_.timeout, "sensor messages");
+  tx_.clear();
+  pending_.push_back(frame.tick);
+}
+
+GncAnswer RemoteGnc::answer() {
+  if (pending_.empty()) throw RuntimeError("link: answer without a request");
+  const Ticks tick = pending_.front();
+  pending_.pop_front();
+  const std::string what = "the answer for tick " + std::to_string(tick);
+  GncAnswer a;
+  bool have_housekeeping = false;
+  for (;;) {
+    const link::Packet p = link::receive_packet(connection_, rx_, options_.timeout, what);
+    switch (p.apid) {
+      case link::apid::kGncEvent: {
+        if (have_housekeeping) {
+          throw RuntimeError(link::packet_name(p) + " for tick " + std::to_string(tick) +
+                             " after the step's housekeeping; events come first");
+        }
+        if (a.events.size() >= kMaxEventsPerStep) {
+          throw RuntimeError(link::packet_name(p) + ": more than " +
+                             std::to_string(kMaxEventsPerStep) + " events in the step of tick " +
+                             std::to_string(tick));
+        }
+        const link::GncEventMessage e = link::read_gnc_event(p, tick, step_s_);
+        a.events.push_back(GncEvent{e.tick, e.text});
+        break;
+      }
+      case link::apid::kGncHousekeeping:
+        if (have_housekeeping) {
+          throw RuntimeError(link::packet_name(p) + ": second housekeeping for tick " +
+                             std::to_string(tick));
+        }
+        a.telemetry = read_gnc_housekeeping(p, tick, step_s_);
+        have_housekeeping = true;
+        break;
+      case link::apid::kCommandAnswer:
+        // Housekeeping is sticky: a step without one keeps the last (a
+        // minimal client need not send any; rvdgnc sends it every step).
+        if (!have_housekeeping) a.telemetry = last_telemetry_;
+        last_telemetry_ = a.telemetry;
+        a.command = link::read_command_answer(p, tick, step_s_);
+        return a;
+      default:
+        throw RuntimeError("link: expected the answer for tick " + std::to_string(tick) + ", got " +
+                           link::packet_name(p));
+    }
+  }
+}
+
+void RemoteGnc::finish(Ticks final_tick) {
+  if (!pending_.empty()) {
+    throw RuntimeError("link: bye with " + std::to_string(pending_.size()) + " steps unanswered");
+  }
+  link::write_bye(tx_, link::Bye{final_tick, link::ByeReason::kCompleted}, step_s_);
+  connection_.send_all(tx_.take(), options_.timeout, "bye");
+  closed_ = true;
+  // Waits for the flight software to close its end: by then it has written
+  // its last log row.
+  connection_.close_gracefully(options_.timeout);
+}
+
+void RemoteGnc::abort(Ticks tick) noexcept {
+  if (closed_) return;
+  closed_ = true;
+  try {
+    // Whatever an interrupted step left in the buffer is dropped: the bye
+    // must be the next complete packet.
+    tx_.clear();
+    link::write_bye(tx_, link::Bye{tick, link::ByeReason::kAborted}, step_s_);
+    connection_.send_all(tx_.take(), kAbortWait, "bye");
+  } catch (...) {
+    // The link is already broken: nothing more to tell.
+  }
+  connection_.close_gracefully(kAbortWait);
+}
+
+// --- The flight-software client ----------------------------------------------
+
+Ticks run_flight_software_client(const Scenario& s, const GncClientOptions& o) {
+  const link::Handshake identity = link_identity(s);
+  link::TcpConnection c = link::tcp_connect(o.host, o.port, o.link.connect_timeout);
+  link::PacketStreamWriter tx(link::PacketType::kTelecommand);
+  link::PacketStreamReader rx(link::flight_software_reader_config());
+  const link::Handshake theirs =
+      link::read_handshake(link::receive_packet(c, rx, o.link.timeout, "handshake"));
+  // Answer with our own identity first, so that on a mismatch the simulator
+  // reports it too, then check.
+  link::write_handshake(tx, identity);
+  c.send_all(tx.take(), o.link.timeout, "handshake answer");
+  link::check_handshake_match(theirs, identity);
+
+  FlightSoftwareHost host(s, o.output_dir);
+  link::SensorFrameAssembler assembler(identity.step_s);
+  Ticks steps = 0;
+  for (;;) {
+    const link::Packet p = link::receive_packet(c, rx, o.link.timeout,
+                                                steps == 0 ? "the first step" : "the next step");
+    if (p.apid == link::apid::kBye) {
+      const link::Bye bye = link::read_bye(p);
+      if (bye.reason == link::ByeReason::kAborted) {
+        c.close_gracefully(o.link.timeout);
+        throw SimulatorAborted("the simulator aborted the run at tick " +
+                               std::to_string(bye.final_tick));
+      }
+      host.finish(bye.final_tick);
+      rx.finish();
+      c.close_gracefully(o.link.timeout);
+      return steps;
+    }
+    const std::optional<SensorFrame> frame = assembler.add(p);
+    if (!frame) continue;
+    const GncAnswer a = host.step(*frame);
+    for (const GncEvent& e : a.events) {
+      std::string text = e.text;
+      if (text.size() > link::kMaxEventTextBytes) text.resize(link::kMaxEventTextBytes);
+      link::write_gnc_event(tx, link::GncEventMessage{frame->tick, text}, identity.step_s);
+    }
+    write_gnc_housekeeping(tx, a.telemetry, identity.step_s);
+    link::write_command_answer(tx, a.command, identity.step_s);
+    c.send_all(tx.pending(), o.link.timeout, "the answer");
+    tx.clear();
+    ++steps;
+  }
+}
+
+}  // namespace rvd

@@ -1,0 +1,148 @@
+// The flight software as the simulator's run loop sees it (GncEndpoint):
+// a sensor frame goes in, the commands, the flight software's telemetry and
+// its events of that step come back. Two kinds:
+//
+//   InProcessGnc  the flight software in the simulator's process, called
+//                 directly (rvdsim run)
+//   RemoteGnc     the flight software at the other end of a TCP link,
+//                 speaking docs/link.md (rvdsim serve, rvdsim run --link tcp)
+//
+// The flight-software side of both is FlightSoftwareHost: the flight software
+// and its own log (gnc.csv, GncLog), the same code in the simulator's process
+// and in rvdgnc, so the log has the same bytes in every mode.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "gnc/flight_software.h"
+#include "link/messages.h"
+#include "link/tcp.h"
+#include "mission/gnc_log.h"
+#include "mission/scenario.h"
+
+namespace rvd {
+
+// What the flight software answers for one sensor frame.
+struct GncAnswer {
+  CommandFrame command;
+  GncTelemetry telemetry;        // after the step
+  std::vector<GncEvent> events;  // raised in the step
+};
+
+class GncEndpoint {
+ public:
+  virtual ~GncEndpoint() = default;
+
+  // Hands the flight software the frame of the next step.
+  virtual void request(const SensorFrame& frame) = 0;
+  // The answer to the oldest frame requested and not yet answered.
+  virtual GncAnswer answer() = 0;
+  // Whether a second request() may come before the answer() of the first
+  // (the run loop then sends step k+1 before waiting for step k, when the
+  // actuator delay allows it; docs/link.md, pipelining). In process there is
+  // nothing to overlap.
+  virtual bool can_pipeline() const { return false; }
+  // The run completed at final_tick: the flight software writes its last log
+  // row and stops.
+  virtual void finish(Ticks final_tick) = 0;
+  // The run stopped on an error at tick: tells the flight software when it
+  // still can, then lets go. Never throws.
+  virtual void abort(Ticks tick) noexcept = 0;
+};
+
+// Steps between log rows: run.log_rate_hz at sim.step_s.
+Ticks log_period_ticks(const Scenario& s);
+
+// The flight software and its log: what runs on the flight-software side of
+// any endpoint. output_dir empty: no log.
+class FlightSoftwareHost {
+ public:
+  FlightSoftwareHost(const Scenario& s, const std::string& output_dir);
+
+  GncAnswer step(const SensorFrame& frame);
+  void finish(Ticks final_tick);  // the last gnc.csv row; closes the log
+
+ private:
+  FlightSoftware fsw_;
+  GncLog log_;
+};
+
+class InProcessGnc final : public GncEndpoint {
+ public:
+  InProcessGnc(const Scenario& s, const std::string& output_dir);
+
+  void request(const SensorFrame& frame) override;
+  GncAnswer answer() override;
+  void finish(Ticks final_tick) override;
+  void abort(Ticks) noexcept override {}
+
+ private:
+  FlightSoftwareHost host_;
+  std::deque<GncAnswer> answers_;
+};
+
+// --- Over TCP ----------------------------------------------------------------
+
+struct LinkOptions {
+  // Every wait for the peer once connected (handshake, each step's answer,
+  // the next step, the close).
+  link::Millis timeout{10000};
+  // The wait for the peer to connect (server) or to listen (client).
+  link::Millis connect_timeout{60000};
+};
+
+// The identity both sides state in the handshake: the scenario file's stem
+// as the name, a 64-bit FNV-1a hash of the resolved YAML (overrides applied),
+// the base step and the seed. The same file with the same --set overrides
+// gives the same identity wherever it is loaded.
+link::Handshake link_identity(const Scenario& s);
+
+// The simulator's end of the link, on an accepted connection. The
+// constructor sends the handshake and checks the answer against `identity`.
+class RemoteGnc final : public GncEndpoint {
+ public:
+  RemoteGnc(link::TcpConnection connection, const link::Handshake& identity,
+            const LinkOptions& options);
+
+  void request(const SensorFrame& frame) override;
+  GncAnswer answer() override;
+  bool can_pipeline() const override { return true; }
+  void finish(Ticks final_tick) override;
+  void abort(Ticks tick) noexcept override;
+
+ private:
+  link::TcpConnection connection_;
+  LinkOptions options_;
+  double step_s_;
+  link::PacketStreamWriter tx_{link::PacketType::kTelemetry};
+  link::PacketStreamReader rx_;
+  link::StepWriter step_writer_;
+  std::deque<Ticks> pending_;    // requested ticks not yet answered, oldest first
+  GncTelemetry last_telemetry_;  // the last housekeeping received
+  bool closed_ = false;
+};
+
+// The flight software's end (rvdgnc, and the thread of rvdsim run --link
+// tcp): connects, answers the handshake with link_identity(s) and stops if
+// the simulator's differs, then answers every step until the bye. gnc.csv
+// goes to output_dir (empty: none). Throws RuntimeError on any link problem,
+// and SimulatorAborted when the simulator ends the run with an abort bye.
+struct GncClientOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 0;
+  std::string output_dir;
+  LinkOptions link;
+};
+
+class SimulatorAborted : public RuntimeError {
+ public:
+  using RuntimeError::RuntimeError;
+};
+
+// Returns the number of steps answered.
+Ticks run_flight_software_client(const Scenario& s, const GncClientOptions& options);
+
+}  // namespace rvd

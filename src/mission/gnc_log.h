@@ -1,0 +1,36 @@
+// gnc.csv, the flight software's own log: one row per log period with the
+// GncTelemetry after the step, and a last row when the run ends. Written on
+// the flight-software side by the one class below, whether the flight
+// software runs in the simulator's process or in rvdgnc, so the file has
+// the same bytes in both modes.
+#pragma once
+
+#include <filesystem>
+
+#include "gnc/flight_software.h"
+#include "mission/csv_writer.h"
+
+namespace rvd {
+
+class GncLog {
+ public:
+  GncLog() = default;  // writes nothing
+  // step_s: the base step; log_every: steps between rows (>= 1).
+  GncLog(const std::filesystem::path& dir, double step_s, Ticks log_every);
+
+  // After the flight software's step on this frame: a row when the tick is
+  // on the log period.
+  void step(const SensorFrame& frame, const GncTelemetry& g);
+  // The run ended at final_tick (the state after the last step): the last
+  // row, then the file is closed.
+  void finish(Ticks final_tick, const GncTelemetry& g);
+
+ private:
+  void row(double time_s, const GncTelemetry& g);
+
+  CsvWriter csv_;
+  double step_s_ = 0.0;
+  Ticks log_every_ = 1;
+};
+
+}  // namespace rvd

@@ -1,0 +1,108 @@
+// GNC housekeeping (APID 0x212): GncTelemetry over the link, bit for bit.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <limits>
+
+#include "common/error.h"
+#include "gnc/housekeeping.h"
+#include "link/messages.h"
+
+namespace rvd {
+namespace {
+
+GncTelemetry sample() {
+  GncTelemetry t;
+  t.tick = 123456789;
+  t.phase = Phase::kFinalApproach;
+  t.r_est_H = Vec3(-500.25, 0.125, -0.0);
+  t.v_est_H = Vec3(0.1, std::numeric_limits<double>::quiet_NaN(), 1e-300);
+  t.accel_cmd_H = Vec3(1e-5, -2e-5, 3e-5);
+  t.force_cmd_B = Vec3(0.5, -0.25, 0.125);
+  t.torque_cmd_B = Vec3(-0.01, 0.02, -0.03);
+  t.mass_est_kg = 2987.654321;
+  t.s1_x_m = -17137.166941;
+  t.desaturating = true;
+  t.nav_valid = true;
+  t.inside_cone = false;
+  return t;
+}
+
+std::uint64_t bits(double v) {
+  return std::bit_cast<std::uint64_t>(v);
+}
+
+TEST(Housekeeping, LayoutAndRoundTripToTheBit) {
+  const GncTelemetry t = sample();
+  link::ByteWriter w(kGncHousekeepingBytes, "GNC housekeeping");
+  encode(w, t);
+  const std::vector<std::uint8_t>& b = w.bytes();
+  ASSERT_EQ(b.size(), kGncHousekeepingBytes);
+  EXPECT_EQ(b[7], 123456789 & 0xff);                         // tick, u64 at 0
+  EXPECT_EQ(b[8], static_cast<int>(Phase::kFinalApproach));  // phase, u8 at 8
+  EXPECT_EQ(b[9], 0b011);                                    // nav_valid | desaturating
+  // r_est_H at 10, v_est_H at 34, ..., mass at 130, s1 at 138.
+  link::ByteReader at10(std::span<const std::uint8_t>(b).subspan(10, 8), "r");
+  EXPECT_EQ(at10.get_f64(), -500.25);
+  link::ByteReader at130(std::span<const std::uint8_t>(b).subspan(130, 16), "m");
+  EXPECT_EQ(at130.get_f64(), 2987.654321);
+  EXPECT_EQ(at130.get_f64(), -17137.166941);
+
+  link::ByteReader r(b, "GNC housekeeping");
+  GncTelemetry back;
+  decode(r, back);
+  r.expect_end();
+  EXPECT_EQ(back.tick, t.tick);
+  EXPECT_EQ(back.phase, t.phase);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(bits(back.r_est_H[i]), bits(t.r_est_H[i]));
+    EXPECT_EQ(bits(back.v_est_H[i]), bits(t.v_est_H[i]));
+    EXPECT_EQ(bits(back.accel_cmd_H[i]), bits(t.accel_cmd_H[i]));
+    EXPECT_EQ(bits(back.force_cmd_B[i]), bits(t.force_cmd_B[i]));
+    EXPECT_EQ(bits(back.torque_cmd_B[i]), bits(t.torque_cmd_B[i]));
+  }
+  EXPECT_EQ(bits(back.mass_est_kg), bits(t.mass_est_kg));
+  EXPECT_EQ(bits(back.s1_x_m), bits(t.s1_x_m));
+  EXPECT_EQ(back.desaturating, true);
+  EXPECT_EQ(back.nav_valid, true);
+  EXPECT_EQ(back.inside_cone, false);
+}
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const RuntimeError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Housekeeping, ErrorsNameTheField) {
+  link::PacketStreamWriter tx(link::PacketType::kTelecommand);
+  write_gnc_housekeeping(tx, sample(), 0.01);
+  std::vector<std::uint8_t> bytes = tx.take();
+  link::PacketStreamReader rx(link::simulator_reader_config());
+  rx.feed(bytes);
+  link::Packet p = *rx.next();
+  EXPECT_EQ(read_gnc_housekeeping(p, 123456789, 0.01).phase, Phase::kFinalApproach);
+  EXPECT_EQ(error_of([&] { read_gnc_housekeeping(p, 5, 0.01); }),
+            "GNC housekeeping (APID 0x212, count 0) is for tick 123456789, expected tick 5");
+  link::Packet bad = p;
+  bad.user_data[8] = 6;
+  EXPECT_EQ(error_of([&] { read_gnc_housekeeping(bad, 123456789, 0.01); }),
+            "GNC housekeeping (APID 0x212, count 0) payload: phase 6 at byte offset 8 is not a "
+            "phase (0-5)");
+  bad = p;
+  bad.user_data[9] = 0x08;
+  EXPECT_EQ(error_of([&] { read_gnc_housekeeping(bad, 123456789, 0.01); }),
+            "GNC housekeeping (APID 0x212, count 0) payload: flags 8 at byte offset 9 set a bit "
+            "above bit 2");
+  bad = p;
+  bad.user_data.pop_back();
+  EXPECT_NE(error_of([&] { read_gnc_housekeeping(bad, 123456789, 0.01); }).find("needs 8 bytes"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace rvd
