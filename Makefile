@@ -8,7 +8,7 @@ JOBS ?= $(shell nproc)
 SCENARIO ?= config/nominal.yaml
 RUN_DIR ?= out/nominal
 
-.PHONY: all deps configure build run test bench clean
+.PHONY: all deps configure build run test bench bench-tcp clean
 
 all: build
 
@@ -29,6 +29,11 @@ test: build
 
 bench: build
 	$(BUILD_DIR)/bench/rvdsim_bench
+
+# The whole nominal mission in process, over TCP (pipelined and lockstep)
+# and as two processes, with wall times.
+bench-tcp: build
+	tools/time_tcp_mission.sh $(BUILD_DIR)
 
 clean:
 	rm -rf $(BUILD_DIR) out

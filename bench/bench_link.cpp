@@ -104,7 +104,9 @@ void BM_LoopbackExchange(benchmark::State& state) {
 BENCHMARK(BM_LoopbackExchange)->Arg(0)->Arg(1)->UseRealTime();
 
 // The whole nominal mission (2.12 million steps) with the flight software
-// over loopback TCP in a second thread; range(0) = 1 pipelined, 0 lockstep.
+// over loopback TCP in a second thread; range(0) = 1 pipelined, 0 lockstep
+// (only the pipelined one is registered: tools/time_tcp_mission.sh times
+// both, and the two processes).
 void BM_NominalMissionTcp(benchmark::State& state) {
   const rvd::Scenario s = rvd::load_scenario(kNominal, {});
   rvd::RunOptions options;
