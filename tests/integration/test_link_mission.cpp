@@ -429,6 +429,28 @@ TEST(LinkFaults, FlightSoftwareSeesAnOldSimulator) {
   EXPECT_EQ(e, "handshake: peer speaks protocol version 2, this side 3");
 }
 
+TEST(LinkFaults, FlightSoftwareSeesAnUnknownApid) {
+  const std::string e = flight_software_error([](auto& c, auto& tx, const link::Handshake& h) {
+    link::write_handshake(tx, h);
+    tx.append(0x1ff, link::SimTime{}, std::vector<std::uint8_t>(4, 0));
+    c.send_all(tx.take(), Millis(2000), "handshake and junk");
+  });
+  EXPECT_EQ(e, "packet stream: packet at byte 50 (APID 0x1ff, count 0): unknown APID");
+}
+
+TEST(LinkFaults, FlightSoftwareSeesASequenceGap) {
+  const std::string e = flight_software_error([](auto& c, auto& tx, const link::Handshake& h) {
+    link::write_handshake(tx, h);
+    c.send_all(tx.take(), Millis(2000), "handshake");
+    send_steps(c, tx, h.step_s, 2);
+    tx.append(link::apid::kCommandRequest, link::step_time(2, h.step_s),
+              link::encode_command_request(link::CommandRequest{2}));
+    tx.take();  // never sent: count 2 of the command request is missing
+    send_steps(c, tx, h.step_s, 1);
+  });
+  EXPECT_NE(e.find("(APID 0x011, count 3): sequence count 3, expected 2"), std::string::npos) << e;
+}
+
 TEST(LinkFaults, FlightSoftwareTimesOut) {
   const std::string e = flight_software_error([](auto& c, auto& tx, const link::Handshake& h) {
     link::write_handshake(tx, h);
