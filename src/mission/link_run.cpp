@@ -10,7 +10,11 @@ namespace rvd {
 
 RunResult serve_mission(const Scenario& s, const RunOptions& options, link::TcpServer& server,
                         const LinkOptions& link) {
-  RemoteGnc gnc(server.accept(link.connect_timeout), link_identity(s), link);
+  link::TcpConnection connection = server.accept(link.connect_timeout);
+  // One client per run: a second one is refused at once instead of waiting
+  // in the listen queue until its own timeout.
+  server.close();
+  RemoteGnc gnc(std::move(connection), link_identity(s), link);
   return run_mission(s, options, gnc);
 }
 
@@ -37,9 +41,10 @@ RunResult run_mission_loopback(const Scenario& s, const RunOptions& options,
     } catch (...) {
       sim_error = std::current_exception();
     }
-    // The server is still open here; a client that never got through would
-    // be reset when it closes, but serve_mission has accepted and closed the
-    // connection by now (or failed to accept, when the client failed first).
+    // The connection is closed by now. If the simulator failed before it
+    // accepted, closing the server resets a client still waiting in the
+    // listen queue, so the join below never waits for a client's timeout.
+    server.close();
     flight_software.join();
   }
   auto message = [](const std::exception_ptr& e) -> std::string {

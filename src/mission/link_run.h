@@ -10,8 +10,8 @@
 
 namespace rvd {
 
-// Accepts one flight-software client on the server, checks its handshake
-// and runs the mission with it.
+// Accepts one flight-software client on the server (then closes the
+// server), checks its handshake and runs the mission with it.
 RunResult serve_mission(const Scenario& s, const RunOptions& options, link::TcpServer& server,
                         const LinkOptions& link);
 

@@ -47,7 +47,7 @@ timeout -s KILL 1 "$rvdgnc" --connect "127.0.0.1:$port" "$nominal" -o "$dir/k" -
 [ "$rc" -eq 137 ] || { echo "rvdgnc was not killed (exit $rc)"; exit 1; }
 rc=0
 wait "$serve_pid" || rc=$?
-one_line 1 "^rvdsim: error: link tcp: (127\.0\.0\.1:[0-9]+ closed the connection while we waited for the answer for tick [0-9]+|connection to 127\.0\.0\.1:[0-9]+ lost while waiting for the answer for tick [0-9]+)" "$dir/s2.err" $rc
+one_line 1 "^rvdsim: error: link tcp: (127\.0\.0\.1:[0-9]+ closed the connection while we waited for the answer for tick [0-9]+|connection to 127\.0\.0\.1:[0-9]+ lost while (waiting for the answer for tick [0-9]+|sending sensor messages) \(.*\))" "$dir/s2.err" $rc
 for f in truth.csv sensors.csv; do check_csv "$dir/k/$f"; done
 [ ! -e "$dir/k/summary.json" ] || { echo "summary.json of an incomplete run"; exit 1; }
 

@@ -338,9 +338,16 @@ TEST(LinkFaults, PeerClosesEarly) {
     f.read_step();
     f.c.close();
   });
-  EXPECT_NE(e.find("closed the connection while we waited for the answer for tick 1"),
-            std::string::npos)
-      << e;
+  // Seen as the end of the stream, or, when the close found the next step
+  // unread and reset the connection, as a lost connection while sending
+  // that step or waiting for its answer.
+  const bool closed = e.find("closed the connection while we waited for the answer for tick 1") !=
+                      std::string::npos;
+  const bool lost =
+      e.rfind("link tcp: connection to 127.0.0.1:", 0) == 0 &&
+      (e.find(" lost while waiting for the answer for tick 1 (") != std::string::npos ||
+       e.find(" lost while sending sensor messages (") != std::string::npos);
+  EXPECT_TRUE(closed || lost) << e;
 }
 
 TEST(LinkFaults, AnswerForTheWrongTick) {
