@@ -42,8 +42,8 @@ t1=$(seconds)
 printf '%-34s %8.1f s\n' "serve + rvdgnc (two processes)" "$(/usr/bin/python3 -c "print($t1 - $t0)")"
 
 for run in tcp lock two; do
-  for f in truth.csv gnc.csv sensors.csv events.log; do
+  for f in truth.csv gnc.csv sensors.csv nav.csv events.log; do
     cmp -s "$dir/inproc/$f" "$dir/$run/$f" || { echo "$run: $f differs from in process"; exit 1; }
   done
 done
-echo "run folders identical (truth.csv, gnc.csv, sensors.csv, events.log)"
+echo "run folders identical (truth.csv, gnc.csv, sensors.csv, nav.csv, events.log)"
