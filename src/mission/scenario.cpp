@@ -630,6 +630,9 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   a.cone_base_radius_m = appr.number("cone_base_radius_m", Range::non_negative());
 
   g.navigation = read_navigation(gnc, s, filter_navigation);
+  // The filters propagate on the control ticks, where control and guidance
+  // read the solution.
+  g.navigation.propagation_period_s = g.control_period_s;
 
   doc.check_unused();
   s.resolved_yaml = doc.dump();
