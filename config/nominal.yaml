@@ -120,24 +120,52 @@ gnc:
     stop_fraction: 0.2
     duty: 0.1
     translate_while_unloading: true   # the thesis inhibits translation while unloading
-  plan:
-    s2_H_m: [-3000.0, 0.0, 0.0]
-    s3_H_m: [-500.0, 0.0, 0.0]
-    transfer_orbits: 1.0
-    transfer_coast_s: 10.0    # stop guiding this long before a transfer ends
-    lambert_segments: 2       # 1: thesis least squares (Eq. 2.54); 2: two halves, exact
-    min_drift_s: 60.0
-    hold_s: 600.0
-    max_hold_s: 3000.0
-    hold_position_tol_m: 10.0
-    hold_speed_tol_mps: 0.01
-    hold_horizon_s: 400.0
-    approach:             # forced straight line on V-bar, S3 -> S4
-      cruise_speed_mps: 0.1
-      final_speed_mps: 0.03
-      slow_distance_m: 50.0
-      speed_gain_per_s: 0.05
-      lateral_natural_freq_rad_s: 0.02
-      lateral_damping: 1.0
-      cone_half_angle_deg: 10.0   # approach cone about V-bar, apex at the docking point
-      cone_base_radius_m: 0.2
+  plan:                   # the thesis' four legs S0 -> S1 -> S2 -> S3 -> S4 (§3.1.2, Table 3.1)
+    lambert_segments: 2   # continuous Lambert-type: 1 thesis least squares (Eq. 2.54); 2 two halves, exact
+    hold_horizon_s: 400.0 # rolling horizon of the Lambert-type hold (and of H-bar in transfers)
+    legs:
+      - name: free_drift            # S0 -> S1: ends where the raise must start (S1 rule, §2.2.3)
+        maneuver: free_drift
+        min_duration_s: 60.0        # filters and sensors settle first
+      - name: orbit_raising         # S1 -> S2: constant V-bar thrust for one orbit (Eq. 3.8)
+        maneuver: tangential_transfer
+        to_H_m: [-3000.0, 0.0, 0.0]
+        waypoint: S2
+        guidance: continuous_lambert
+        duration_orbits: 1.0
+        coast_s: 10.0               # stop guiding this long before the transfer ends
+        hold:
+          name: station_keeping_s2
+          guidance: continuous_lambert
+          min_s: 600.0
+          max_s: 3000.0
+          position_tol_m: 10.0
+          speed_tol_mps: 0.01
+      - name: radial_transfer       # S2 -> S3: constant R-bar thrust for one orbit (Eq. 3.14)
+        maneuver: radial_transfer
+        to_H_m: [-500.0, 0.0, 0.0]
+        waypoint: S3
+        guidance: continuous_lambert
+        duration_orbits: 1.0
+        coast_s: 10.0
+        hold:
+          name: station_keeping_s3
+          guidance: continuous_lambert
+          min_s: 600.0
+          max_s: 3000.0
+          position_tol_m: 10.0
+          speed_tol_mps: 0.01
+      - name: final_approach        # S3 -> S4: forced straight line on V-bar inside a cone
+        maneuver: straight_line
+        guidance: straight_line
+        docking: true
+        waypoint: S4
+        approach:
+          cruise_speed_mps: 0.1
+          final_speed_mps: 0.03
+          slow_distance_m: 50.0
+          speed_gain_per_s: 0.05
+          lateral_natural_freq_rad_s: 0.02
+          lateral_damping: 1.0
+          cone_half_angle_deg: 10.0   # approach cone about V-bar, apex at the docking point
+          cone_base_radius_m: 0.2

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "common/cw.h"
 #include "common/error.h"
@@ -28,24 +29,110 @@ Vec6 stack(const Vec3& r, const Vec3& v) {
 
 }  // namespace
 
-const char* phase_name(Phase p) {
-  switch (p) {
-    case Phase::kFreeDrift:
+const char* maneuver_name(Maneuver m) {
+  switch (m) {
+    case Maneuver::kFreeDrift:
       return "free_drift";
-    case Phase::kOrbitRaising:
-      return "orbit_raising";
-    case Phase::kStationKeepingS2:
-      return "station_keeping_s2";
-    case Phase::kRadialTransfer:
+    case Maneuver::kTangentialTransfer:
+      return "tangential_transfer";
+    case Maneuver::kRadialTransfer:
       return "radial_transfer";
-    case Phase::kStationKeepingS3:
-      return "station_keeping_s3";
-    case Phase::kFinalApproach:
-      return "final_approach";
-    case Phase::kCount:
-      break;
+    case Maneuver::kHohmann:
+      return "hohmann";
+    case Maneuver::kRadialBoost:
+      return "radial_boost";
+    case Maneuver::kFlyAround:
+      return "fly_around";
+    case Maneuver::kCwTransfer:
+      return "cw_transfer";
+    case Maneuver::kStraightLine:
+      return "straight_line";
+    case Maneuver::kHold:
+      return "hold";
   }
   return "unknown";
+}
+
+const char* guidance_law_name(GuidanceLaw law) {
+  switch (law) {
+    case GuidanceLaw::kNone:
+      return "none";
+    case GuidanceLaw::kContinuousLambert:
+      return "continuous_lambert";
+    case GuidanceLaw::kModifiedZemZev:
+      return "modified_zemzev";
+    case GuidanceLaw::kLqr:
+      return "lqr";
+    case GuidanceLaw::kRelativeLambert:
+      return "relative_lambert";
+    case GuidanceLaw::kStraightLine:
+      return "straight_line";
+  }
+  return "unknown";
+}
+
+int MissionPlan::docking_phase() const {
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    if (phases[i].maneuver == Maneuver::kStraightLine && phases[i].docking) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+std::vector<std::string> MissionPlan::phase_names() const {
+  std::vector<std::string> names;
+  for (const PlanPhase& p : phases) names.push_back(p.name);
+  return names;
+}
+
+bool vbar_travel(const PlanPhase& next, double dz, double* travel_m) {
+  switch (next.maneuver) {
+    case Maneuver::kTangentialTransfer:
+      // Constant V-bar thrust over N orbits from a drift orbit to rest
+      // (Eq. 3.8): 3 pi / 2 N dz along V-bar (Eq. 3.9 with the drift).
+      *travel_m = 1.5 * kPi * next.duration_orbits * dz;
+      return true;
+    case Maneuver::kHohmann:
+      // Half an orbit on the transfer ellipse (Eq. 3.6-3.7): 3 pi / 4 dz.
+      *travel_m = 0.75 * kPi * dz;
+      return true;
+    default:
+      return false;
+  }
+}
+
+ReferenceLeg reference_for(const PlanPhase& ph, const Vec6& x, double w) {
+  ReferenceLeg leg;
+  const Vec6 target = stack(ph.target_H_m, Vec3::Zero());
+  if (ph.maneuver == Maneuver::kHold) {
+    leg.start = target;  // the hold point at rest, no thrust
+    return leg;
+  }
+  const Vec3& r_f = ph.target_H_m;
+  switch (ph.maneuver) {
+    case Maneuver::kTangentialTransfer: {
+      // From the drift orbit at the altitude reached, 3 pi / 2 N dz behind
+      // the end point (the waypoint S1 of the thesis' plan).
+      const double z0 = x[2];
+      leg.start << r_f.x() - 1.5 * kPi * ph.duration_orbits * (z0 - r_f.z()), r_f.y(), z0,
+          1.5 * w * z0, 0.0, 0.0;
+      break;
+    }
+    case Maneuver::kRadialTransfer:
+      // From rest on the end point's V-bar line, where the chaser is.
+      leg.start << x[0], r_f.y(), r_f.z(), 0.0, 0.0, 0.0;
+      break;
+    default:
+      leg.start = x;
+      break;
+  }
+  leg.duration_s = ph.duration_orbits * 2.0 * kPi / w;
+  // The constant acceleration that takes the start to the end point at rest:
+  // exact for the thesis' legs (it is Eq. 3.8 / 3.14 there, see the tests),
+  // least squares otherwise (Eq. 2.54).
+  leg.gamma = continuous_lambert_accel(leg.start, target, w, leg.duration_s, 1);
+  return leg;
 }
 
 FlightSoftware::FlightSoftware(const GncParams& params)
@@ -61,7 +148,12 @@ FlightSoftware::FlightSoftware(const GncParams& params)
     throw RuntimeError("gnc: more reaction wheels than the link carries");
   }
   telemetry_.mass_est_kg = params.vehicle.initial_mass_kg;
-  telemetry_.phase = Phase::kFreeDrift;
+  if (params.plan.phases.empty()) throw RuntimeError("gnc: the mission plan has no phases");
+  if (static_cast<int>(params.plan.phases.size()) > kMaxPlanPhases) {
+    throw RuntimeError("gnc: the mission plan has more than " + std::to_string(kMaxPlanPhases) +
+                       " phases");
+  }
+  telemetry_.phase = 0;
 }
 
 std::vector<GncEvent> FlightSoftware::take_events() {
@@ -75,17 +167,22 @@ void FlightSoftware::event(const std::string& text) {
 }
 
 void FlightSoftware::enter(Phase p, double t, const std::string& why) {
-  event(std::string("phase ") + phase_name(telemetry_.phase) + " -> " + phase_name(p) + ": " + why);
+  const MissionPlan& plan = params_.plan;
+  event(std::string("phase ") + current().name + " -> " + plan.phases[p].name + ": " + why);
   telemetry_.phase = p;
   phase_start_s_ = t;
+  const PlanPhase& ph = current();
   const double period = 2.0 * kPi / w_;
-  if (p == Phase::kOrbitRaising) {
-    transfer_end_s_ = t + params_.plan.transfer_orbits * period;
-    transfer_target_ = stack(params_.plan.s2_H_m, Vec3::Zero());
-  } else if (p == Phase::kRadialTransfer) {
-    transfer_end_s_ = t + params_.plan.transfer_orbits * period;
-    transfer_target_ = stack(params_.plan.s3_H_m, Vec3::Zero());
+  transfer_end_s_ = t + ph.duration_orbits * period;
+  transfer_target_ = stack(ph.target_H_m, Vec3::Zero());
+  line_start_H_ = x_est_.head<3>();
+  // The tracking laws fly about a reference built now (Eq. 2.15-2.20); the
+  // LQR gain is solved for the current orbital rate (the thesis' off-line
+  // gain, once per leg).
+  if (ph.law == GuidanceLaw::kModifiedZemZev || ph.law == GuidanceLaw::kLqr) {
+    reference_ = reference_for(ph, x_guidance_, w_);
   }
+  if (ph.law == GuidanceLaw::kLqr) lqr_.emplace(w_, plan.laws.lqr);
 }
 
 Vec3 FlightSoftware::docking_point_H() const {
@@ -97,78 +194,113 @@ Vec3 FlightSoftware::docking_point_H() const {
 
 void FlightSoftware::update_flight_manager(double t, const Vec6& x, const Vec6& x_hill) {
   const MissionPlan& plan = params_.plan;
+  const PlanPhase& ph = current();
+  const int next = telemetry_.phase + 1;
+  const bool has_next = next < static_cast<int>(plan.phases.size());
   const double in_phase = t - phase_start_s_;
-  auto held = [&](const Vec3& wp) {
-    return (x.head<3>() - wp).norm() < plan.hold_position_tol_m &&
-           x.tail<3>().norm() < plan.hold_speed_tol_mps;
+  auto inside = [&](const Vec6& s) {
+    return (s.head<3>() - ph.target_H_m).norm() < ph.position_tol_m &&
+           s.tail<3>().norm() < ph.speed_tol_mps;
   };
-  switch (telemetry_.phase) {
-    case Phase::kFreeDrift: {
-      // Continuous-thrust raise over one orbit travels 3 pi / 2 times the
-      // altitude change along V-bar (Eq. 3.9 with Eq. 3.8).
-      const double dz = x[2] - plan.s2_H_m.z();
-      telemetry_.s1_x_m = plan.s2_H_m.x() - 1.5 * kPi * plan.transfer_orbits * dz;
-      if (in_phase >= plan.min_drift_s && x[0] >= telemetry_.s1_x_m) {
-        enter(Phase::kOrbitRaising, t, "reached S1");
+  switch (ph.maneuver) {
+    case Maneuver::kFreeDrift: {
+      if (!has_next) break;
+      // S1 is where the next transfer must start, recomputed every cycle
+      // from the current altitude (thesis §2.2.3).
+      const PlanPhase& to = plan.phases[next];
+      double travel = 0.0;
+      if (vbar_travel(to, x[2] - to.target_H_m.z(), &travel)) {
+        telemetry_.s1_x_m = to.target_H_m.x() - travel;
+        if (in_phase >= ph.min_duration_s && x[0] >= telemetry_.s1_x_m) {
+          enter(next, t, "reached S1");
+        }
+      } else if (in_phase >= ph.min_duration_s) {
+        enter(next, t, "drift time elapsed");
       }
       break;
     }
-    case Phase::kOrbitRaising:
-      if (t >= transfer_end_s_) enter(Phase::kStationKeepingS2, t, "transfer time elapsed");
+    case Maneuver::kTangentialTransfer:
+    case Maneuver::kRadialTransfer:
+    case Maneuver::kHohmann:
+    case Maneuver::kRadialBoost:
+    case Maneuver::kFlyAround:
+    case Maneuver::kCwTransfer: {
+      // The relative Lambert law flies its arrival impulse in the first
+      // guidance period after the transfer time (Eq. 2.38-2.40).
+      const double end = ph.law == GuidanceLaw::kRelativeLambert
+                             ? transfer_end_s_ + params_.pwm.period_s
+                             : transfer_end_s_;
+      if (has_next && t >= end) enter(next, t, "transfer time elapsed");
       break;
-    case Phase::kStationKeepingS2:
-    case Phase::kStationKeepingS3: {
-      const bool at_s2 = telemetry_.phase == Phase::kStationKeepingS2;
-      const Vec3& wp = at_s2 ? plan.s2_H_m : plan.s3_H_m;
-      const Phase next = at_s2 ? Phase::kRadialTransfer : Phase::kFinalApproach;
-      if (in_phase >= plan.hold_s && held(wp)) {
+    }
+    case Maneuver::kHold:
+      if (!has_next) break;
+      if (in_phase >= ph.hold_min_s && inside(x)) {
         enter(next, t, "held inside tolerances");
-      } else if (in_phase >= plan.max_hold_s) {
+      } else if (in_phase >= ph.hold_max_s) {
         enter(next, t, "hold time-out, tolerances not met");
       }
       break;
-    }
-    case Phase::kRadialTransfer:
-      if (t >= transfer_end_s_) enter(Phase::kStationKeepingS3, t, "transfer time elapsed");
-      break;
-    case Phase::kFinalApproach: {
+    case Maneuver::kStraightLine: {
+      if (!ph.docking) {
+        if (has_next && inside(x_hill)) enter(next, t, "end of the line reached");
+        break;
+      }
       const Vec3 dock = docking_point_H();
       const double d = dock.x() - x_hill[0];
       const double lateral = Eigen::Vector2d(x_hill[1] - dock.y(), x_hill[2] - dock.z()).norm();
-      const bool inside = inside_approach_cone(d, lateral, plan.approach);
-      if (inside != telemetry_.inside_cone) {
-        event(inside ? "back inside the approach cone"
-                     : "outside the approach cone: V-bar advance held");
+      const bool in_cone = inside_approach_cone(d, lateral, ph.approach);
+      if (in_cone != telemetry_.inside_cone) {
+        event(in_cone ? "back inside the approach cone"
+                      : "outside the approach cone: V-bar advance held");
       }
-      telemetry_.inside_cone = inside;
+      telemetry_.inside_cone = in_cone;
       break;
     }
-    case Phase::kCount:
-      break;
   }
 }
 
 Vec3 FlightSoftware::guidance_accel(double t, const Vec6& x, const Vec6& x_hill) const {
   const MissionPlan& plan = params_.plan;
-  switch (telemetry_.phase) {
-    case Phase::kFreeDrift:
+  const PlanLawParams& laws = plan.laws;
+  const PlanPhase& ph = current();
+  const double t_leg = t - phase_start_s_;
+  if (ph.maneuver == Maneuver::kStraightLine) {
+    if (ph.docking) return straight_line_accel(x_hill, docking_point_H(), w_, ph.approach);
+    return straight_line_to_point_accel(x_hill, line_start_H_, ph.target_H_m, w_, ph.approach);
+  }
+  const bool hold = ph.maneuver == Maneuver::kHold;
+  switch (ph.law) {
+    case GuidanceLaw::kNone:
+    case GuidanceLaw::kStraightLine:
       return Vec3::Zero();
-    case Phase::kOrbitRaising:
-    case Phase::kRadialTransfer: {
+    case GuidanceLaw::kContinuousLambert: {
+      if (hold) return continuous_lambert_accel(x, transfer_target_, w_, laws.hold_horizon_s);
       const double t_go = transfer_end_s_ - t;
-      if (t_go <= plan.transfer_coast_s) return Vec3::Zero();
-      return continuous_lambert_accel(x, transfer_target_, w_, t_go, plan.lambert_segments,
-                                      plan.hold_horizon_s);
+      if (t_go <= ph.coast_s) return Vec3::Zero();
+      return continuous_lambert_accel(x, transfer_target_, w_, t_go, laws.lambert_segments,
+                                      laws.hold_horizon_s);
     }
-    case Phase::kStationKeepingS2:
-    case Phase::kStationKeepingS3: {
-      const Vec3& wp = telemetry_.phase == Phase::kStationKeepingS2 ? plan.s2_H_m : plan.s3_H_m;
-      return continuous_lambert_accel(x, stack(wp, Vec3::Zero()), w_, plan.hold_horizon_s);
+    case GuidanceLaw::kModifiedZemZev:
+      return modified_zem_zev_accel(x, reference_, w_, t_leg, laws.zemzev);
+    case GuidanceLaw::kLqr:
+      return lqr_->accel(x, reference_, t_leg);
+    case GuidanceLaw::kRelativeLambert: {
+      // In plane: the two-impulse CW transfer re-solved every period
+      // (Eq. 2.32-2.40). H-bar is held by the Lambert-type law over the hold
+      // horizon instead: at half an orbit the out-of-plane block is singular
+      // (y(T/2) = -y0 whatever y'0), so a navigation error in y could not be
+      // corrected by the departure impulse.
+      Vec6 in_plane = x;
+      in_plane[1] = 0.0;
+      in_plane[4] = 0.0;
+      Vec3 r_f = ph.target_H_m;
+      r_f.y() = 0.0;
+      Vec3 a =
+          relative_lambert_accel(in_plane, r_f, w_, transfer_end_s_ - t, laws.relative_lambert);
+      a.y() = continuous_lambert_accel(x, transfer_target_, w_, laws.hold_horizon_s).y();
+      return a;
     }
-    case Phase::kFinalApproach:
-      return straight_line_accel(x_hill, docking_point_H(), w_, plan.approach);
-    case Phase::kCount:
-      break;
   }
   return Vec3::Zero();
 }
@@ -224,11 +356,12 @@ CommandFrame FlightSoftware::step(const SensorFrame& frame) {
     const bool curved = params_.guidance_frame == GuidanceFrame::kCurvilinear;
     const double radius = std::cbrt(params_.mu_m3_s2 / (w_ * w_));
     const Vec6 x_guidance = curved ? curvilinear_from_rectilinear(x_est_, radius) : x_est_;
+    x_guidance_ = x_guidance;
     update_flight_manager(t, x_guidance, x_est_);
     const Vec3 a = guidance_accel(t, x_guidance, x_est_);
-    telemetry_.accel_cmd_H = (curved && telemetry_.phase != Phase::kFinalApproach)
-                                 ? hill_accel_from_curvilinear(a, x_est_, radius)
-                                 : a;
+    const bool in_hill = current().maneuver == Maneuver::kStraightLine;
+    telemetry_.accel_cmd_H =
+        (curved && !in_hill) ? hill_accel_from_curvilinear(a, x_est_, radius) : a;
     const Vec3 force_H = telemetry_.mass_est_kg * telemetry_.accel_cmd_H;
     telemetry_.force_cmd_B = q_HB_est_.conjugate() * force_H;
 
@@ -266,7 +399,7 @@ CommandFrame FlightSoftware::step(const SensorFrame& frame) {
     // Attitude reference: the Hill frame, or the target's axes measured by
     // the camera (low-passed) in the final approach.
     const AttitudeReferenceParams& ref = params_.attitude_reference;
-    if (ref.camera_alignment && telemetry_.phase == Phase::kFinalApproach &&
+    if (ref.camera_alignment && telemetry_.phase == params_.plan.docking_phase() &&
         nav.camera_attitude_valid && x_est_.head<3>().norm() < ref.max_range_m) {
       const Vec3 measured = rotation_vector(q_HB_est_ * nav.q_BT);  // q_HT
       const double gain = telemetry_.aligned_on_target

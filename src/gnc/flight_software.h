@@ -3,6 +3,7 @@
 // PWM. Its only input is the SensorFrame; its only output the CommandFrame.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,9 @@
 #include "gnc/allocation.h"
 #include "gnc/attitude_control.h"
 #include "gnc/guidance.h"
+#include "gnc/guidance_lqr.h"
+#include "gnc/guidance_relative_lambert.h"
+#include "gnc/guidance_zemzev.h"
 #include "gnc/navigation.h"
 #include "gnc/pwm.h"
 #include "gnc/wheel_distribution.h"
@@ -17,37 +21,97 @@
 
 namespace rvd {
 
-enum class Phase {
-  kFreeDrift = 0,  // S0 -> S1
-  kOrbitRaising,   // S1 -> S2, continuous tangential thrust
-  kStationKeepingS2,
-  kRadialTransfer,  // S2 -> S3, continuous radial thrust
-  kStationKeepingS3,
-  kFinalApproach,  // S3 -> S4, forced straight line on V-bar
-  kCount
-};
-const char* phase_name(Phase p);
+// The mission plan as data (thesis §3.1.1-3.1.2): a list of legs between
+// waypoints, each a maneuver of §3.1.1 flown with a guidance law of §2.2,
+// optionally followed by a station-keeping hold at its end point. The
+// scenario loader flattens the legs into phases (a leg, then its hold); the
+// flight manager steps through them in order. Phase numbers (the index into
+// MissionPlan::phases) are what the telemetry and the link carry.
+using Phase = int;
+constexpr int kMaxPlanPhases = 32;  // the link carries the phase as one byte
 
-// The reference plan (thesis Table 3.1) and the transition criteria.
-struct MissionPlan {
-  Vec3 s2_H_m = Vec3(-3000.0, 0.0, 0.0);
-  Vec3 s3_H_m = Vec3(-500.0, 0.0, 0.0);
-  double transfer_orbits = 1.0;    // duration of each continuous transfer [orbits]
-  double transfer_coast_s = 20.0;  // stop guiding this long before a transfer ends
-  int lambert_segments = 1;        // 1: thesis least squares; 2: two-segment exact
-  // Free drift: S1 is recomputed every cycle from the current altitude, x_S1 =
-  // x_S2 - 3 pi / 2 (z - z_S2) (thesis §2.2.3, Eq. 3.9); the raise starts
-  // when the chaser reaches it.
-  double min_drift_s = 60.0;  // filters/sensors settle before the raise can start
-  // Station keeping at S2 and S3: hold at least hold_s, then move on once
-  // inside the tolerances (or after max_hold_s regardless, with an event).
-  double hold_s = 600.0;
-  double max_hold_s = 3000.0;
-  double hold_position_tol_m = 10.0;
-  double hold_speed_tol_mps = 0.01;
-  double hold_horizon_s = 400.0;  // rolling horizon of the hold law
+enum class Maneuver {
+  kFreeDrift,           // no thrust; ends at the next leg's start point (S1 rule) or on time
+  kTangentialTransfer,  // continuous V-bar thrust, drift orbit -> rest (Eq. 3.8), N orbits
+  kRadialTransfer,      // continuous R-bar thrust, rest -> rest along V-bar (Eq. 3.14), N orbits
+  kHohmann,             // two tangential impulses half an orbit apart (Eq. 3.6-3.7)
+  kRadialBoost,         // two radial impulses half an orbit apart (Eq. 3.10)
+  kFlyAround,           // timed transfer to a point at about the same range (§3.1.1)
+  kCwTransfer,          // timed CW transfer to any point
+  kStraightLine,        // forced straight-line motion along V-bar or R-bar (§3.1.1, Eq. 3.15-3.17)
+  kHold,                // station keeping on a point (the hold after a leg)
+};
+const char* maneuver_name(Maneuver m);
+
+enum class GuidanceLaw {
+  kNone,
+  kContinuousLambert,  // Eq. 2.41-2.57
+  kModifiedZemZev,     // Eq. 2.15-2.25
+  kLqr,                // Eq. 2.26-2.31
+  kRelativeLambert,    // Eq. 2.32-2.40
+  kStraightLine,       // forced straight line (feedback-linearised CW, §3.1.2)
+};
+const char* guidance_law_name(GuidanceLaw law);
+
+struct PlanPhase {
+  std::string name;      // as in events.log, gnc.csv and summary.json
+  std::string waypoint;  // name of the end point ("S2"), "" if none
+  Maneuver maneuver = Maneuver::kFreeDrift;
+  GuidanceLaw law = GuidanceLaw::kNone;
+  Vec3 target_H_m = Vec3::Zero();  // end point (at rest), or the hold point
+  // Transfers: duration in orbits of the target (Hohmann and radial boost:
+  // half an orbit); stop guiding this long before the end (continuous laws).
+  double duration_orbits = 1.0;
+  double coast_s = 0.0;
+  // Free drift: at least this long; a drift followed by a tangential or
+  // Hohmann transfer ends where that transfer must start (S1, recomputed every
+  // cycle from the current altitude), any other drift after min_duration_s.
+  double min_duration_s = 0.0;
+  // Holds: at least min_s, then on once inside the tolerances, or after max_s
+  // regardless (with an event). Straight lines to a point (not docking) end
+  // inside the same tolerances of their end point.
+  double hold_min_s = 0.0;
+  double hold_max_s = 0.0;
+  double position_tol_m = 1.0;
+  double speed_tol_mps = 0.01;
+  // Straight lines: along V-bar ending in contact (docking = true), or along
+  // the axis from the start to target_H_m, ending at rest there.
+  bool docking = false;
   StraightLineParams approach;
 };
+
+// Tunings of the laws (shared by all the legs that use them).
+struct PlanLawParams {
+  int lambert_segments = 1;       // continuous Lambert: 1 thesis least squares; 2 two halves
+  double hold_horizon_s = 400.0;  // rolling horizon of the Lambert-type hold (and of H-bar)
+  ModifiedZemZevParams zemzev;
+  LqrGuidanceParams lqr;
+  RelativeLambertGuidanceParams relative_lambert;
+};
+
+struct MissionPlan {
+  std::vector<PlanPhase> phases;
+  PlanLawParams laws;
+  // The docking phase (straight line ending in contact), or -1.
+  int docking_phase() const;
+  std::vector<std::string> phase_names() const;
+};
+
+// The constant-thrust reference a leg is flown about by the tracking laws
+// (modified ZEM/ZEV, LQR), built at the start of the leg from the estimated
+// state x there (guidance coordinates): for the thesis' continuous
+// transfers, the waypoint-to-waypoint profile of Eq. 2.15-2.20, starting at
+// the ideal start point (the altitude reached, the position the transfer
+// must start from) with the constant acceleration of Eq. 3.8 / 3.14; for the
+// other maneuvers, from x with the least-squares constant acceleration of the
+// continuous Lambert-type law. Holds: the hold point at rest, no thrust.
+ReferenceLeg reference_for(const PlanPhase& phase, const Vec6& x, double w);
+
+// How far along V-bar a transfer that changes the altitude by dz = z_start -
+// z_end travels (the S1 rule of a preceding free drift): 3 pi / 2 N dz for a
+// continuous tangential transfer of N orbits (Eq. 3.8-3.9), 3 pi / 4 dz for
+// the Hohmann-like leg (Eq. 3.6). Other maneuvers: no such rule (returns false).
+bool vbar_travel(const PlanPhase& next, double dz, double* travel_m);
 
 struct VehicleModel {  // what the flight software believes
   double initial_mass_kg = 3000.0;
@@ -101,14 +165,14 @@ struct GncParams {
   AttitudeLqrParams attitude;
   AttitudeReferenceParams attitude_reference;
   DesaturationParams desaturation;
-  MissionPlan plan;
+  MissionPlan plan;  // from the scenario (config/nominal.yaml: the thesis' plan)
   NavigationParams navigation;
 };
 
 // What the flight software reports about itself (for gnc.csv and events).
 struct GncTelemetry {
   Ticks tick = 0;
-  Phase phase = Phase::kFreeDrift;
+  Phase phase = 0;  // index into MissionPlan::phases
   Vec3 r_est_H = Vec3::Zero();
   Vec3 v_est_H = Vec3::Zero();
   Vec3 accel_cmd_H = Vec3::Zero();  // guidance demand
@@ -145,6 +209,7 @@ class FlightSoftware {
   void update_flight_manager(double t, const Vec6& x, const Vec6& x_hill);
   Vec3 guidance_accel(double t, const Vec6& x, const Vec6& x_hill) const;
   void enter(Phase p, double t, const std::string& why);
+  const PlanPhase& current() const { return params_.plan.phases[telemetry_.phase]; }
   void event(const std::string& text);
   Vec3 docking_point_H() const;
 
@@ -161,6 +226,10 @@ class FlightSoftware {
   double phase_start_s_ = 0.0;
   double transfer_end_s_ = 0.0;
   Vec6 transfer_target_ = Vec6::Zero();
+  ReferenceLeg reference_;            // tracking laws: the current leg's reference
+  std::optional<LqrGuidance> lqr_;    // LQR guidance: gain for the current orbital rate
+  Vec6 x_guidance_ = Vec6::Zero();    // the state of the current cycle, guidance coordinates
+  Vec3 line_start_H_ = Vec3::Zero();  // straight lines to a point: where the line starts
   Navigation navigation_;
   Vec3 last_force_B_ = Vec3::Zero();  // thrust the last valve command makes, body axes
   Vec6 x_est_ = Vec6::Zero();

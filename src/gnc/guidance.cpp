@@ -85,4 +85,24 @@ Vec3 straight_line_accel(const Vec6& x, const Vec3& dock_H, double w, const Stra
   return a;
 }
 
+Vec3 straight_line_to_point_accel(const Vec6& x, const Vec3& start_H, const Vec3& end_H, double w,
+                                  const StraightLineParams& p) {
+  const Vec3 r = x.head<3>();
+  const Vec3 v = x.tail<3>();
+  const Vec3 line = end_H - start_H;
+  const Vec3 u = line.norm() > 0.0 ? Vec3(line.normalized()) : Vec3::UnitX();
+  const double d = (end_H - r).dot(u);  // distance to go along the line
+  const Vec3 offset = (r - end_H) - (r - end_H).dot(u) * u;
+  const double v_along = v.dot(u);
+  const Vec3 v_across = v - v_along * u;
+  const double k_stop = 0.25 * p.speed_gain_per_s;
+  const double v_des = std::clamp(k_stop * d, -p.cruise_speed_mps, straight_line_speed(d, p));
+  const double wn = p.lateral_natural_freq_rad_s;
+  // Cancel the CW accelerations (x'' = 2 w z', y'' = -w^2 y, z'' = 3 w^2 z -
+  // 2 w x'), then the speed loop along the line and the PD law across it.
+  const Vec3 cw(2.0 * w * v.z(), -w * w * r.y(), 3.0 * w * w * r.z() - 2.0 * w * v.x());
+  return -cw + p.speed_gain_per_s * (v_des - v_along) * u - wn * wn * offset -
+         2.0 * p.lateral_damping * wn * v_across;
+}
+
 }  // namespace rvd

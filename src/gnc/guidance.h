@@ -49,6 +49,17 @@ bool inside_approach_cone(double distance_to_go_m, double lateral_offset_m,
 Vec3 straight_line_accel(const Vec6& state, const Vec3& docking_point_H, double w,
                          const StraightLineParams& params);
 
+// Forced straight-line motion from `start` to a stop at `end` along the line
+// between them (V-bar, R-bar or any axis; thesis §3.1.1, Eq. 3.15-3.17): the
+// CW terms are cancelled as above, the offset from the line is driven to zero
+// by the lateral PD law, and the speed along the line follows the profile of
+// `params` (cruise, then final speed inside slow_distance_m) capped by a
+// position loop, v <= (speed_gain / 4) d, so that the chaser stops on `end`
+// (the factor 4 keeps the cascade of the position and speed loops critically
+// damped). No cone: the chaser stops on a point, it does not dock.
+Vec3 straight_line_to_point_accel(const Vec6& state, const Vec3& start_H, const Vec3& end_H,
+                                  double w, const StraightLineParams& params);
+
 // Speed the profile asks for at distance-to-go d (positive ahead).
 double straight_line_speed(double distance_to_go_m, const StraightLineParams& params);
 

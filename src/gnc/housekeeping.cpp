@@ -51,7 +51,7 @@ void encode(link::ByteWriter& w, const GncTelemetry& t) {
   if (t.tick < 0)
     throw RuntimeError(w.what() + ": tick " + std::to_string(t.tick) + " is negative");
   const auto phase = static_cast<int>(t.phase);
-  if (phase < 0 || phase >= static_cast<int>(Phase::kCount)) {
+  if (phase < 0 || phase >= kMaxPlanPhases) {
     throw RuntimeError(w.what() + ": phase " + std::to_string(phase) + " is not a phase");
   }
   w.put_u64(static_cast<std::uint64_t>(t.tick));
@@ -83,12 +83,12 @@ void decode(link::ByteReader& r, GncTelemetry& t) {
   }
   t.tick = static_cast<Ticks>(tick);
   const std::uint8_t phase = r.get_u8();
-  if (phase >= static_cast<std::uint8_t>(Phase::kCount)) {
+  if (phase >= kMaxPlanPhases) {
     throw RuntimeError(r.what() + ": phase " + std::to_string(phase) +
-                       " at byte offset 8 is not a phase (0-" +
-                       std::to_string(static_cast<int>(Phase::kCount) - 1) + ")");
+                       " at byte offset 8 is not a phase (0-" + std::to_string(kMaxPlanPhases - 1) +
+                       ")");
   }
-  t.phase = static_cast<Phase>(phase);
+  t.phase = static_cast<Phase>(phase);  // a phase number of the plan
   const std::uint8_t flags = r.get_u8();
   if (flags & ~kFlagMask) {
     throw RuntimeError(r.what() + ": flags " + std::to_string(flags) +

@@ -40,7 +40,7 @@ FlightSoftwareHost::FlightSoftwareHost(const Scenario& s, const std::string& out
   if (!output_dir.empty()) {
     std::filesystem::create_directories(output_dir);
     log_ = GncLog(output_dir, s.world.step_s, log_period_ticks(s),
-                  s.gnc.navigation.mode == NavigationMode::kFilter);
+                  s.gnc.navigation.mode == NavigationMode::kFilter, s.gnc.plan.phase_names());
   }
 }
 

@@ -2,8 +2,9 @@
 
 namespace rvd {
 
-GncLog::GncLog(const std::filesystem::path& dir, double step_s, Ticks log_every, bool nav)
-    : step_s_(step_s), log_every_(log_every) {
+GncLog::GncLog(const std::filesystem::path& dir, double step_s, Ticks log_every, bool nav,
+               std::vector<std::string> phase_names)
+    : step_s_(step_s), log_every_(log_every), phase_names_(std::move(phase_names)) {
   if (log_every_ < 1) throw RuntimeError("gnc log: log period must be at least one step");
   csv_.open(dir / "gnc.csv", "time_s,phase," + xyz("r_est_H", "m") + "," + xyz("v_est_H", "mps") +
                                  "," + xyz("accel_cmd_H", "mps2") + "," + xyz("force_cmd_B", "N") +
@@ -33,7 +34,10 @@ void GncLog::finish(Ticks final_tick, const GncTelemetry& g) {
 }
 
 void GncLog::row(double time_s, const GncTelemetry& g) {
-  csv_.field(time_s).field(phase_name(g.phase)).vec(g.r_est_H).vec(g.v_est_H);
+  csv_.field(time_s)
+      .field(phase_names_.at(static_cast<std::size_t>(g.phase)))
+      .vec(g.r_est_H)
+      .vec(g.v_est_H);
   csv_.vec(g.accel_cmd_H).vec(g.force_cmd_B).vec(g.torque_cmd_B).field(g.mass_est_kg);
   csv_.field(g.s1_x_m).field(g.desaturating ? 1.0 : 0.0);
   csv_.end_row();

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "gnc/flight_software.h"
 #include "mission/csv_writer.h"
@@ -17,8 +19,9 @@ class GncLog {
  public:
   GncLog() = default;  // writes nothing
   // step_s: the base step; log_every: steps between rows (>= 1); nav: also
-  // write nav.csv.
-  GncLog(const std::filesystem::path& dir, double step_s, Ticks log_every, bool nav);
+  // write nav.csv; phase_names: the plan's phases, by number.
+  GncLog(const std::filesystem::path& dir, double step_s, Ticks log_every, bool nav,
+         std::vector<std::string> phase_names);
 
   // After the flight software's step on this frame: a row when the tick is
   // on the log period.
@@ -34,6 +37,7 @@ class GncLog {
   CsvWriter nav_csv_;
   double step_s_ = 0.0;
   Ticks log_every_ = 1;
+  std::vector<std::string> phase_names_;
 };
 
 }  // namespace rvd

@@ -162,8 +162,14 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
   const double dt = s.world.step_s;
   const Ticks end_tick = static_cast<Ticks>(std::llround(s.run.duration_s / dt));
   const Ticks log_every = static_cast<Ticks>(std::llround(1.0 / (s.run.log_rate_hz * dt)));
-  Phase phase = Phase::kFreeDrift;
-  PhaseRecord current{phase_name(phase)};
+  const MissionPlan& plan = s.gnc.plan;
+  const std::vector<std::string> phase_names = plan.phase_names();
+  auto phase_name = [&](Phase p) { return phase_names.at(static_cast<std::size_t>(p)); };
+  // The hold before the docking line (the S3 hold of the thesis' plan).
+  const Phase before_docking = plan.docking_phase() - 1;
+  Phase phase = 0;
+  PhaseRecord current;
+  current.name = phase_name(phase);
   double phase_start_mass = s.world.chaser.mass_kg;
   log_event(0.0, std::string("start: phase ") + phase_name(phase));
 
@@ -295,7 +301,7 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
       // The estimate of this step against the truth it was made for.
       const NavError e = nav_error(g.nav, truth_k);
       current.nav.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
-      if (g.phase != phase && phase == Phase::kStationKeepingS3) {
+      if (g.phase != phase && phase == before_docking) {
         result.nav_at_s3.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
       }
       if (end && result.contact.happened) {
@@ -310,8 +316,13 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
       current.end_v_CT_H_mps = truth_k.v_CT_H;
       result.phases.push_back(current);
       phase = g.phase;
-      if (phase == Phase::kOrbitRaising) result.waypoints_H_m.emplace_back("S1", truth_k.r_CT_H);
-      current = PhaseRecord{phase_name(phase), frame.time_s};
+      // S1: where the first leg after an initial free drift began.
+      if (phase == 1 && plan.phases[0].maneuver == Maneuver::kFreeDrift) {
+        result.waypoints_H_m.emplace_back("S1", truth_k.r_CT_H);
+      }
+      current = PhaseRecord{};
+      current.name = phase_name(phase);
+      current.start_s = frame.time_s;
       phase_start_mass = truth_k.mass_kg;
     }
     if (k % log_every == 0) {
@@ -349,9 +360,12 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
   gnc.finish(t_end.tick);
   abort_on_unwind.disarm();
 
-  result.waypoints_H_m.emplace_back("S2", s.gnc.plan.s2_H_m);
-  result.waypoints_H_m.emplace_back("S3", s.gnc.plan.s3_H_m);
-  result.waypoints_H_m.emplace_back("S4", s.world.ports.target_port_T_m);
+  // The plan's named waypoints; the docking line's is the target port.
+  for (const PlanPhase& p : plan.phases) {
+    if (p.waypoint.empty()) continue;
+    result.waypoints_H_m.emplace_back(p.waypoint,
+                                      p.docking ? s.world.ports.target_port_T_m : p.target_H_m);
+  }
   result.sim_time_s = t_end.time_s;
   result.steps = t_end.tick;
   result.propellant_kg = world.propellant_used_kg();

@@ -425,6 +425,145 @@ NavigationParams read_navigation(const ConfigNode& gnc, const Scenario& s, bool 
   return n;
 }
 
+StraightLineParams read_approach(const ConfigNode& appr) {
+  StraightLineParams a;
+  a.cruise_speed_mps = appr.number("cruise_speed_mps", Range::positive());
+  a.final_speed_mps = appr.number("final_speed_mps", Range::positive());
+  a.slow_distance_m = appr.number("slow_distance_m", Range::non_negative());
+  a.speed_gain_per_s = appr.number("speed_gain_per_s", Range::positive());
+  a.lateral_natural_freq_rad_s = appr.number("lateral_natural_freq_rad_s", Range::positive());
+  a.lateral_damping = appr.number("lateral_damping", Range::positive());
+  a.cone_half_angle_deg =
+      appr.number("cone_half_angle_deg", a.cone_half_angle_deg, Range{0.0, 90.0, false, true});
+  a.cone_base_radius_m =
+      appr.number("cone_base_radius_m", a.cone_base_radius_m, Range::non_negative());
+  return a;
+}
+
+GuidanceLaw read_law(const ConfigNode& n, const std::string& key,
+                     std::initializer_list<const char*> allowed) {
+  const std::string law = n.choice(key, allowed);
+  if (law == "continuous_lambert") return GuidanceLaw::kContinuousLambert;
+  if (law == "modified_zemzev") return GuidanceLaw::kModifiedZemZev;
+  if (law == "lqr") return GuidanceLaw::kLqr;
+  if (law == "relative_lambert") return GuidanceLaw::kRelativeLambert;
+  if (law == "straight_line") return GuidanceLaw::kStraightLine;
+  return GuidanceLaw::kNone;
+}
+
+void read_laws(const ConfigNode& plan, double guidance_period_s, PlanLawParams& l) {
+  l.lambert_segments = static_cast<int>(plan.integer("lambert_segments", 1, 1, 2));
+  l.hold_horizon_s = plan.number("hold_horizon_s", Range::positive());
+  l.relative_lambert.period_s = guidance_period_s;  // one impulse per guidance cycle
+  const auto laws = plan.optional_child("laws");
+  if (!laws) return;
+  if (const auto z = laws->optional_child("modified_zemzev")) {
+    l.zemzev.prediction_horizon_s = z->number("prediction_horizon_s", l.zemzev.prediction_horizon_s,
+                                              Range::at_least(guidance_period_s));
+  }
+  if (const auto q = laws->optional_child("lqr")) {
+    if (q->has("q_diag")) {
+      const std::vector<double> v = q->numbers("q_diag", 6, Range::non_negative());
+      for (int i = 0; i < 6; ++i) l.lqr.q_diag[i] = v[static_cast<std::size_t>(i)];
+    }
+    l.lqr.r_diag = q->vec3("r_diag", l.lqr.r_diag, Range::positive());
+    l.lqr.feedforward = q->boolean("feedforward", l.lqr.feedforward);
+  }
+  if (const auto r = laws->optional_child("relative_lambert")) {
+    l.relative_lambert.min_t_go_s =
+        r->number("min_t_go_s", l.relative_lambert.min_t_go_s, Range::non_negative());
+  }
+}
+
+// gnc.plan: the legs of the mission (thesis §3.1.1-3.1.2), each flattened
+// into its maneuver phase and, if it has one, the hold at its end point.
+MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s) {
+  MissionPlan p;
+  read_laws(plan, guidance_period_s, p.laws);
+  const std::vector<ConfigNode> legs = plan.items("legs");
+  if (legs.empty()) plan.fail("legs", "must list at least one leg");
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const ConfigNode& leg = legs[i];
+    PlanPhase ph;
+    ph.name = leg.text("name");
+    ph.waypoint = leg.text("waypoint", "");
+    const std::string m =
+        leg.choice("maneuver", {"free_drift", "tangential_transfer", "radial_transfer", "hohmann",
+                                "radial_boost", "fly_around", "cw_transfer", "straight_line"});
+    if (m == "free_drift") {
+      ph.maneuver = Maneuver::kFreeDrift;
+      ph.min_duration_s = leg.number("min_duration_s", Range::non_negative());
+    } else if (m == "straight_line") {
+      ph.maneuver = Maneuver::kStraightLine;
+      ph.law = read_law(leg, "guidance", {"straight_line"});
+      ph.docking = leg.boolean("docking");
+      if (!ph.docking) {
+        ph.target_H_m = leg.vec3("to_H_m");
+        ph.position_tol_m = leg.number("position_tol_m", Range::positive());
+        ph.speed_tol_mps = leg.number("speed_tol_mps", Range::positive());
+      } else if (i + 1 != legs.size()) {
+        leg.fail("docking", "a docking line must be the last leg");
+      }
+      ph.approach = read_approach(leg.child("approach"));
+    } else {
+      ph.maneuver = m == "tangential_transfer" ? Maneuver::kTangentialTransfer
+                    : m == "radial_transfer"   ? Maneuver::kRadialTransfer
+                    : m == "hohmann"           ? Maneuver::kHohmann
+                    : m == "radial_boost"      ? Maneuver::kRadialBoost
+                    : m == "fly_around"        ? Maneuver::kFlyAround
+                                               : Maneuver::kCwTransfer;
+      ph.target_H_m = leg.vec3("to_H_m");
+      ph.law = read_law(leg, "guidance",
+                        {"continuous_lambert", "modified_zemzev", "lqr", "relative_lambert"});
+      const bool impulsive =
+          ph.maneuver == Maneuver::kHohmann || ph.maneuver == Maneuver::kRadialBoost;
+      // The two-impulse legs of §3.1.1 take half an orbit (Eq. 3.6, 3.10).
+      ph.duration_orbits = impulsive ? 0.5 : leg.number("duration_orbits", Range::positive());
+      ph.coast_s = leg.number("coast_s", 0.0, Range::non_negative());
+      if (ph.law == GuidanceLaw::kRelativeLambert && !impulsive) {
+        // In plane the CW two-point problem is singular at whole orbits: the
+        // altitude cannot change (z(T) = z0 whatever the departure velocity).
+        const double n = ph.duration_orbits;
+        if (std::abs(n - std::round(n)) < 1e-6 && ph.maneuver == Maneuver::kTangentialTransfer) {
+          leg.fail("guidance",
+                   "relative_lambert cannot change the altitude in a whole number of orbits "
+                   "(use maneuver: hohmann)");
+        }
+      }
+    }
+    const std::string name = ph.name;
+    const Vec3 end = ph.target_H_m;
+    p.phases.push_back(ph);
+    if (const auto hold = leg.optional_child("hold")) {
+      if (ph.maneuver == Maneuver::kFreeDrift || ph.docking) {
+        hold->fail_here("a free drift or a docking line has no hold");
+      }
+      PlanPhase h;
+      h.name = hold->text("name");
+      h.maneuver = Maneuver::kHold;
+      h.law = read_law(*hold, "guidance", {"continuous_lambert", "modified_zemzev", "lqr"});
+      h.target_H_m = end;
+      h.hold_min_s = hold->number("min_s", Range::non_negative());
+      h.hold_max_s = hold->number("max_s", Range::positive());
+      if (h.hold_max_s < h.hold_min_s) hold->fail("max_s", "must be >= min_s");
+      h.position_tol_m = hold->number("position_tol_m", Range::positive());
+      h.speed_tol_mps = hold->number("speed_tol_mps", Range::positive());
+      p.phases.push_back(h);
+    }
+  }
+  if (static_cast<int>(p.phases.size()) > kMaxPlanPhases) {
+    plan.fail("legs", "make more than " + std::to_string(kMaxPlanPhases) + " phases");
+  }
+  for (std::size_t i = 0; i < p.phases.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (p.phases[i].name == p.phases[j].name) {
+        plan.fail("legs", "use the phase name '" + p.phases[i].name + "' twice");
+      }
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
@@ -604,30 +743,12 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   g.desaturation.duty = desat.number("duty", Range{0.0, 1.0, true, false});
   g.desaturation.translate_while_unloading = desat.boolean("translate_while_unloading");
 
-  const ConfigNode plan = gnc.child("plan");
-  MissionPlan& p = g.plan;
-  p.s2_H_m = plan.vec3("s2_H_m");
-  p.s3_H_m = plan.vec3("s3_H_m");
-  p.transfer_orbits = plan.number("transfer_orbits", Range::positive());
-  p.transfer_coast_s = plan.number("transfer_coast_s", Range::non_negative());
-  p.lambert_segments = static_cast<int>(plan.integer("lambert_segments", 1, 1, 2));
-  p.min_drift_s = plan.number("min_drift_s", Range::non_negative());
-  p.hold_s = plan.number("hold_s", Range::non_negative());
-  p.max_hold_s = plan.number("max_hold_s", Range::positive());
-  if (p.max_hold_s < p.hold_s) plan.fail("max_hold_s", "must be >= gnc.plan.hold_s");
-  p.hold_position_tol_m = plan.number("hold_position_tol_m", Range::positive());
-  p.hold_speed_tol_mps = plan.number("hold_speed_tol_mps", Range::positive());
-  p.hold_horizon_s = plan.number("hold_horizon_s", Range::positive());
-  const ConfigNode appr = plan.child("approach");
-  StraightLineParams& a = p.approach;
-  a.cruise_speed_mps = appr.number("cruise_speed_mps", Range::positive());
-  a.final_speed_mps = appr.number("final_speed_mps", Range::positive());
-  a.slow_distance_m = appr.number("slow_distance_m", Range::non_negative());
-  a.speed_gain_per_s = appr.number("speed_gain_per_s", Range::positive());
-  a.lateral_natural_freq_rad_s = appr.number("lateral_natural_freq_rad_s", Range::positive());
-  a.lateral_damping = appr.number("lateral_damping", Range::positive());
-  a.cone_half_angle_deg = appr.number("cone_half_angle_deg", Range{0.0, 90.0, false, true});
-  a.cone_base_radius_m = appr.number("cone_base_radius_m", Range::non_negative());
+  g.plan = read_plan(gnc.child("plan"), g.pwm.period_s);
+  if (g.plan.docking_phase() < 0 && g.plan.phases.back().maneuver != Maneuver::kHold) {
+    // Without a docking leg the plan must end on a hold, or the last leg's
+    // guidance would have nothing to hand over to.
+    gnc.child("plan").fail("legs", "must end with a docking straight line or a leg with a hold");
+  }
 
   g.navigation = read_navigation(gnc, s, filter_navigation);
 

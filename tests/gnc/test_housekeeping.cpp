@@ -14,7 +14,7 @@ namespace {
 GncTelemetry sample() {
   GncTelemetry t;
   t.tick = 123456789;
-  t.phase = Phase::kFinalApproach;
+  t.phase = Phase{5};
   t.r_est_H = Vec3(-500.25, 0.125, -0.0);
   t.v_est_H = Vec3(0.1, std::numeric_limits<double>::quiet_NaN(), 1e-300);
   t.accel_cmd_H = Vec3(1e-5, -2e-5, 3e-5);
@@ -41,9 +41,9 @@ TEST(Housekeeping, LayoutAndRoundTripToTheBit) {
   encode(w, t);
   const std::vector<std::uint8_t>& b = w.bytes();
   ASSERT_EQ(b.size(), kGncHousekeepingBytes);
-  EXPECT_EQ(b[7], 123456789 & 0xff);                         // tick, u64 at 0
-  EXPECT_EQ(b[8], static_cast<int>(Phase::kFinalApproach));  // phase, u8 at 8
-  EXPECT_EQ(b[9], 0b1011);  // nav_valid | desaturating | aligned_on_target
+  EXPECT_EQ(b[7], 123456789 & 0xff);            // tick, u64 at 0
+  EXPECT_EQ(b[8], static_cast<int>(Phase{5}));  // phase, u8 at 8
+  EXPECT_EQ(b[9], 0b1011);                      // nav_valid | desaturating | aligned_on_target
   // r_est_H at 10, v_est_H at 34, ..., mass at 130, s1 at 138.
   link::ByteReader at10(std::span<const std::uint8_t>(b).subspan(10, 8), "r");
   EXPECT_EQ(at10.get_f64(), -500.25);
@@ -103,14 +103,14 @@ TEST(Housekeeping, ErrorsNameTheField) {
   link::PacketStreamReader rx(link::simulator_reader_config());
   rx.feed(bytes);
   link::Packet p = *rx.next();
-  EXPECT_EQ(read_gnc_housekeeping(p, 123456789, 0.01).phase, Phase::kFinalApproach);
+  EXPECT_EQ(read_gnc_housekeeping(p, 123456789, 0.01).phase, Phase{5});
   EXPECT_EQ(error_of([&] { read_gnc_housekeeping(p, 5, 0.01); }),
             "GNC housekeeping (APID 0x212, count 0) is for tick 123456789, expected tick 5");
   link::Packet bad = p;
-  bad.user_data[8] = 6;
+  bad.user_data[8] = kMaxPlanPhases;
   EXPECT_EQ(error_of([&] { read_gnc_housekeeping(bad, 123456789, 0.01); }),
-            "GNC housekeeping (APID 0x212, count 0) payload: phase 6 at byte offset 8 is not a "
-            "phase (0-5)");
+            "GNC housekeeping (APID 0x212, count 0) payload: phase 32 at byte offset 8 is not a "
+            "phase (0-31)");
   bad = p;
   bad.user_data[9] = 0x10;
   EXPECT_EQ(error_of([&] { read_gnc_housekeeping(bad, 123456789, 0.01); }),

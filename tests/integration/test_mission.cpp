@@ -123,7 +123,7 @@ TEST_F(NominalMission, PhasesRunInOrderAndEndWhereTheyShould) {
   for (const char* sk : {"station_keeping_s2", "station_keeping_s3"}) {
     const PhaseRecord* p = find_phase(r, sk);
     const Vec3 wp = std::string(sk) == "station_keeping_s2" ? Vec3(-3000, 0, 0) : Vec3(-500, 0, 0);
-    EXPECT_LT((p->end_r_CT_H_m - wp).norm(), scenario_->gnc.plan.hold_position_tol_m) << sk;
+    EXPECT_LT((p->end_r_CT_H_m - wp).norm(), scenario_->gnc.plan.phases[2].position_tol_m) << sk;
   }
   // Per-phase delta-V against the ideal plan (thesis §3.1.1): within 5 %.
   EXPECT_NEAR(raise->delta_v_mps, 1.6628, 0.05 * 1.6628);

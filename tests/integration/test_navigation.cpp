@@ -27,7 +27,7 @@ std::vector<std::string> free_drift_at_s2(std::vector<std::string> more = {}) {
       "chaser.initial.r_CT_H_m=[-3000, 0, 0]",
       "chaser.initial.attitude_error_deg=[0.2, -0.3, 0.5]",
       "chaser.initial.rate_error_deg_s=[0, 0, 0]",
-      "gnc.plan.min_drift_s=1e9",
+      "gnc.plan.legs.0.min_duration_s=1e9",
       "gnc.navigation=filter",
   };
   all.insert(all.end(), more.begin(), more.end());
