@@ -43,7 +43,9 @@ add_test(NAME cli.out_of_range
           $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set chaser.mass_kg=-5)
 add_test(NAME cli.short_run_with_plots
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_run.sh $<TARGET_FILE:rvdsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.bad_override_type cli.missing_key_in_file cli.unknown_key_in_file cli.missing_file
+add_test(NAME cli.compare
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare.sh $<TARGET_FILE:rvdsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.compare cli.bad_override_type cli.missing_key_in_file cli.unknown_key_in_file cli.missing_file
   cli.out_of_range cli.short_run_with_plots PROPERTIES TIMEOUT 300)
 
 # The flight software over TCP (docs/link.md): the same run folder in process,

@@ -2,8 +2,10 @@
 // writes the run folder, with the flight software in this process or (--link
 // tcp) over a loopback TCP link; `rvdsim serve SCENARIO` is the simulator
 // alone, a TCP server for a flight-software client such as rvdgnc
-// (docs/link.md).
+// (docs/link.md); `rvdsim compare SCENARIO --laws a,b` flies the scenario once
+// per guidance law and writes a comparison table and plots.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +16,7 @@
 
 #include "common/error.h"
 #include "link/tcp.h"
+#include "mission/compare.h"
 #include "mission/link_run.h"
 #include "mission/run.h"
 #include "mission/scenario.h"
@@ -116,7 +119,76 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 65535));
   link_options(serve);
 
+  CLI::App* compare = app.add_subcommand(
+      "compare", "fly the scenario once per guidance law and tabulate the results");
+  compare->add_option("scenario", scenario_file, "scenario YAML file")->required();
+  std::string laws = "continuous_lambert,modified_zemzev,lqr,relative_lambert";
+  compare->add_option("--laws", laws, "comma-separated guidance laws for the transfers and holds");
+  std::string errors = "on";
+  compare
+      ->add_option("--errors", errors,
+                   "on: the scenario as given; off: ideal navigation, error-free sensors and "
+                   "actuators")
+      ->check(CLI::IsMember({"on", "off"}));
+  compare->add_option("-o,--output", output_dir, "folder (default out/compare-<scenario name>)");
+  compare->add_option("--set", overrides, "override a scenario key: path.to.key=value")
+      ->take_all()
+      ->allow_extra_args(false);
+  compare->add_flag("--no-plot", no_plot, "do not make the comparison plots");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (compare->parsed()) {
+    try {
+      if (output_dir.empty()) {
+        output_dir = "out/compare-" + std::filesystem::path(scenario_file).stem().string();
+      }
+      std::vector<std::string> base = overrides;
+      if (errors == "off") {
+        for (const std::string& o : rvd::ideal_overrides()) base.push_back(o);
+      }
+      const rvd::Scenario plain = rvd::load_scenario(scenario_file, base);
+      std::vector<std::string> names;
+      for (std::size_t at = 0; at <= laws.size();) {
+        const std::size_t comma = std::min(laws.find(',', at), laws.size());
+        if (comma > at) names.push_back(laws.substr(at, comma - at));
+        at = comma + 1;
+      }
+      if (names.empty()) throw rvd::ConfigError("--laws: no law given");
+      std::vector<rvd::CompareEntry> entries;
+      for (const std::string& law : names) {
+        std::vector<std::string> o = base;
+        for (const std::string& l : rvd::law_overrides(plain, law)) o.push_back(l);
+        rvd::CompareEntry e{law, rvd::load_scenario(scenario_file, o), {}};
+        const std::string dir = output_dir + "/" + law;
+        e.result = rvd::run_mission(e.scenario, rvd::RunOptions{dir, true});
+        std::printf("rvdsim compare: %-20s %-10s %8.3f kg  %s\n", law.c_str(),
+                    e.result.docked ? "DOCKED" : "NOT DOCKED", e.result.propellant_kg,
+                    e.result.end_reason.c_str());
+        std::fflush(stdout);
+        entries.push_back(std::move(e));
+      }
+      rvd::write_comparison(output_dir, entries, errors == "on");
+      std::printf("  table             %s/compare.md (.csv, .json)\n", output_dir.c_str());
+      if (no_plot) return 0;
+      const char* env = std::getenv("RVDSIM_TOOLS_DIR");
+      const std::string tools = env ? env : RVDSIM_DEFAULT_TOOLS_DIR;
+      std::string command = "/usr/bin/python3 '" + tools + "/plot_compare.py' '" + output_dir + "'";
+      for (const std::string& law : names) command += " '" + law + "'";
+      if (std::system(command.c_str()) != 0) {
+        std::fprintf(stderr, "rvdsim: plotting failed (%s); the tables are complete\n",
+                     command.c_str());
+        return 3;
+      }
+      return 0;
+    } catch (const rvd::ConfigError& e) {
+      std::fprintf(stderr, "rvdsim: %s\n", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rvdsim: error: %s\n", e.what());
+      return 1;
+    }
+  }
 
   try {
     const rvd::Scenario scenario = rvd::load_scenario(scenario_file, overrides);

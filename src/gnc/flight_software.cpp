@@ -127,6 +127,11 @@ ReferenceLeg reference_for(const PlanPhase& ph, const Vec6& x, double w) {
       leg.start = x;
       break;
   }
+  // Out of plane the reference keeps the chaser's own motion: a constant
+  // H-bar thrust over whole orbits moves nothing (the block is singular), so
+  // an H-bar offset at the start of a transfer is left to the hold after it.
+  leg.start[1] = x[1];
+  leg.start[4] = x[4];
   leg.duration_s = ph.duration_orbits * 2.0 * kPi / w;
   // The constant acceleration that takes the start to the end point at rest:
   // exact for the thesis' legs (it is Eq. 3.8 / 3.14 there, see the tests),
@@ -176,6 +181,10 @@ void FlightSoftware::enter(Phase p, double t, const std::string& why) {
   transfer_end_s_ = t + ph.duration_orbits * period;
   transfer_target_ = stack(ph.target_H_m, Vec3::Zero());
   line_start_H_ = x_est_.head<3>();
+  braking_ = false;
+  lambert_started_ = false;
+  burn_left_dv_.setZero();
+  lambert_accel_.setZero();
   // The tracking laws fly about a reference built now (Eq. 2.15-2.20); the
   // LQR gain is solved for the current orbital rate (the thesis' off-line
   // gain, once per leg).
@@ -227,10 +236,16 @@ void FlightSoftware::update_flight_manager(double t, const Vec6& x, const Vec6& 
     case Maneuver::kCwTransfer: {
       // The relative Lambert law flies its arrival impulse in the first
       // guidance period after the transfer time (Eq. 2.38-2.40).
-      const double end = ph.law == GuidanceLaw::kRelativeLambert
-                             ? transfer_end_s_ + params_.pwm.period_s
-                             : transfer_end_s_;
-      if (has_next && t >= end) enter(next, t, "transfer time elapsed");
+      if (ph.law == GuidanceLaw::kRelativeLambert) update_relative_lambert(t, x);
+      if (!has_next || t < transfer_end_s_) break;
+      if (ph.law != GuidanceLaw::kRelativeLambert) {
+        enter(next, t, "transfer time elapsed");
+      } else if (x.tail<3>().cwiseAbs().maxCoeff() < pair_accel() * params_.pwm.period_s) {
+        // The arrival impulse is flown to rest (within one period's thrust).
+        enter(next, t, "arrival impulse flown");
+      } else if (t >= transfer_end_s_ + 0.25 * 2.0 * kPi / w_) {
+        enter(next, t, "arrival impulse time-out, not at rest");
+      }
       break;
     }
     case Maneuver::kHold:
@@ -258,6 +273,53 @@ void FlightSoftware::update_flight_manager(double t, const Vec6& x, const Vec6& 
       break;
     }
   }
+}
+
+double FlightSoftware::pair_accel() const {
+  // One thruster pair per axis: what each impulse is flown with.
+  return 2.0 * params_.vehicle.thrusters.thrust_N / telemetry_.mass_est_kg;
+}
+
+void FlightSoftware::update_relative_lambert(double t, const Vec6& x) {
+  // The two impulses of Eq. 2.32-2.40 with a thruster pair: an impulse of the
+  // mission's size (0.7-0.8 m/s on 3000 kg) takes 1000-1300 s, a third of the
+  // transfer, so a law that re-solves and asks for the whole impulse every
+  // period chases its own stretched burn and diverges. Instead:
+  //  1. the departure impulse solved at the start of the leg is burnt open
+  //     loop, at the pair's thrust along its direction, until delivered;
+  //  2. then, coasting, the transfer is re-solved every period and the
+  //     (small) departure correction is flown;
+  //  3. the arrival impulse the current solution predicts is begun half its
+  //     burn time before the arrival, centred on it, and the law brakes to
+  //     rest until the phase ends.
+  const RelativeLambertGuidanceParams& p = params_.plan.laws.relative_lambert;
+  const double a_max = pair_accel();
+  const double t_go = transfer_end_s_ - t;
+  Vec6 in_plane = x;
+  in_plane[1] = 0.0;  // H-bar: see guidance_accel
+  in_plane[4] = 0.0;
+  Vec3 r_f = current().target_H_m;
+  r_f.y() = 0.0;
+  auto solve = [&]() { return relative_lambert(in_plane, r_f, w_, t_go, p.lambert); };
+  if (!lambert_started_) {
+    lambert_started_ = true;
+    burn_left_dv_ = solve().departure_dv;
+  }
+  Vec3 dv = Vec3::Zero();
+  if (!braking_ && burn_left_dv_.cwiseAbs().maxCoeff() > 0.0) {
+    const double scale = std::min(1.0, a_max * p.period_s / burn_left_dv_.cwiseAbs().maxCoeff());
+    dv = scale * burn_left_dv_;
+    burn_left_dv_ = scale < 1.0 ? Vec3(burn_left_dv_ - dv) : Vec3::Zero();
+  } else if (!braking_ && t_go > p.min_t_go_s) {
+    const RelativeLambertSolution sol = solve();
+    const double burn_s = sol.arrival_dv.cwiseAbs().maxCoeff() / a_max;
+    braking_ = t_go <= 0.5 * burn_s;
+    dv = sol.departure_dv;
+  } else {
+    braking_ = true;
+  }
+  if (braking_) dv = -x.tail<3>();  // the arrival impulse, to rest
+  lambert_accel_ = dv / p.period_s;
 }
 
 Vec3 FlightSoftware::guidance_accel(double t, const Vec6& x, const Vec6& x_hill) const {
@@ -291,13 +353,8 @@ Vec3 FlightSoftware::guidance_accel(double t, const Vec6& x, const Vec6& x_hill)
       // horizon instead: at half an orbit the out-of-plane block is singular
       // (y(T/2) = -y0 whatever y'0), so a navigation error in y could not be
       // corrected by the departure impulse.
-      Vec6 in_plane = x;
-      in_plane[1] = 0.0;
-      in_plane[4] = 0.0;
-      Vec3 r_f = ph.target_H_m;
-      r_f.y() = 0.0;
-      Vec3 a =
-          relative_lambert_accel(in_plane, r_f, w_, transfer_end_s_ - t, laws.relative_lambert);
+      // This cycle's impulse (update_relative_lambert), flown over one period.
+      Vec3 a = lambert_accel_;
       a.y() = continuous_lambert_accel(x, transfer_target_, w_, laws.hold_horizon_s).y();
       return a;
     }

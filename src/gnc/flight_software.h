@@ -56,6 +56,7 @@ const char* guidance_law_name(GuidanceLaw law);
 struct PlanPhase {
   std::string name;      // as in events.log, gnc.csv and summary.json
   std::string waypoint;  // name of the end point ("S2"), "" if none
+  int leg = 0;           // the leg of gnc.plan.legs this phase comes from
   Maneuver maneuver = Maneuver::kFreeDrift;
   GuidanceLaw law = GuidanceLaw::kNone;
   Vec3 target_H_m = Vec3::Zero();  // end point (at rest), or the hold point
@@ -209,6 +210,8 @@ class FlightSoftware {
   void update_flight_manager(double t, const Vec6& x, const Vec6& x_hill);
   Vec3 guidance_accel(double t, const Vec6& x, const Vec6& x_hill) const;
   void enter(Phase p, double t, const std::string& why);
+  double pair_accel() const;
+  void update_relative_lambert(double t, const Vec6& x);
   const PlanPhase& current() const { return params_.plan.phases[telemetry_.phase]; }
   void event(const std::string& text);
   Vec3 docking_point_H() const;
@@ -226,10 +229,14 @@ class FlightSoftware {
   double phase_start_s_ = 0.0;
   double transfer_end_s_ = 0.0;
   Vec6 transfer_target_ = Vec6::Zero();
-  ReferenceLeg reference_;            // tracking laws: the current leg's reference
-  std::optional<LqrGuidance> lqr_;    // LQR guidance: gain for the current orbital rate
-  Vec6 x_guidance_ = Vec6::Zero();    // the state of the current cycle, guidance coordinates
-  Vec3 line_start_H_ = Vec3::Zero();  // straight lines to a point: where the line starts
+  ReferenceLeg reference_;             // tracking laws: the current leg's reference
+  std::optional<LqrGuidance> lqr_;     // LQR guidance: gain for the current orbital rate
+  Vec6 x_guidance_ = Vec6::Zero();     // the state of the current cycle, guidance coordinates
+  Vec3 line_start_H_ = Vec3::Zero();   // straight lines to a point: where the line starts
+  bool braking_ = false;               // relative Lambert: flying the arrival impulse
+  bool lambert_started_ = false;       // relative Lambert: departure impulse solved
+  Vec3 burn_left_dv_ = Vec3::Zero();   // relative Lambert: departure impulse still to burn
+  Vec3 lambert_accel_ = Vec3::Zero();  // relative Lambert: this cycle's command
   Navigation navigation_;
   Vec3 last_force_B_ = Vec3::Zero();  // thrust the last valve command makes, body axes
   Vec6 x_est_ = Vec6::Zero();

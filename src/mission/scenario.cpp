@@ -486,6 +486,7 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s) {
     const ConfigNode& leg = legs[i];
     PlanPhase ph;
     ph.name = leg.text("name");
+    ph.leg = static_cast<int>(i);
     ph.waypoint = leg.text("waypoint", "");
     const std::string m =
         leg.choice("maneuver", {"free_drift", "tangential_transfer", "radial_transfer", "hohmann",
@@ -518,7 +519,10 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s) {
       const bool impulsive =
           ph.maneuver == Maneuver::kHohmann || ph.maneuver == Maneuver::kRadialBoost;
       // The two-impulse legs of §3.1.1 take half an orbit (Eq. 3.6, 3.10).
-      ph.duration_orbits = impulsive ? 0.5 : leg.number("duration_orbits", Range::positive());
+      ph.duration_orbits = leg.number("duration_orbits", Range::positive());
+      if (impulsive && ph.duration_orbits != 0.5) {
+        leg.fail("duration_orbits", "must be 0.5 for a two-impulse leg (Eq. 3.6, 3.10)");
+      }
       ph.coast_s = leg.number("coast_s", 0.0, Range::non_negative());
       if (ph.law == GuidanceLaw::kRelativeLambert && !impulsive) {
         // In plane the CW two-point problem is singular at whole orbits: the
@@ -540,6 +544,7 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s) {
       }
       PlanPhase h;
       h.name = hold->text("name");
+      h.leg = static_cast<int>(i);
       h.maneuver = Maneuver::kHold;
       h.law = read_law(*hold, "guidance", {"continuous_lambert", "modified_zemzev", "lqr"});
       h.target_H_m = end;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/cw.h"
+#include "mission/compare.h"
 #include "mission/run.h"
 #include "mission/scenario.h"
 
@@ -431,6 +432,61 @@ TEST(Mission, GpsTimeAtTheScenarioEpoch) {
   EXPECT_EQ(f.gps.week, 2410);
   EXPECT_EQ(f.gps.leap_seconds_s, 18);
   EXPECT_NEAR(f.gps.time_of_week_s, 453618.0, 1e-5);  // time error sigma 1e-7 s
+}
+
+}  // namespace
+}  // namespace rvd
+
+namespace rvd {
+namespace {
+
+// Law selection per leg (rvdsim compare's overrides), one mission per test
+// on the thesis-comparable ideal case (CW truth, ideal navigation).
+RunResult fly_with_law(const std::string& law) {
+  const Scenario plain = load_scenario(kNominal, thesis_case());
+  std::vector<std::string> o = thesis_case();
+  for (const std::string& l : law_overrides(plain, law)) o.push_back(l);
+  const Scenario s = load_scenario(kNominal, o);
+  for (const PlanPhase& p : s.gnc.plan.phases) {
+    if (p.maneuver == Maneuver::kTangentialTransfer || p.maneuver == Maneuver::kRadialTransfer ||
+        p.maneuver == Maneuver::kHohmann || p.maneuver == Maneuver::kRadialBoost) {
+      EXPECT_EQ(guidance_law_name(p.law), law) << p.name;
+    }
+  }
+  return run_mission(s, {});
+}
+
+TEST(PlanLaws, ModifiedZemZevDocksInTheIdealCase) {
+  const RunResult r = fly_with_law("modified_zemzev");
+  EXPECT_TRUE(r.docked) << r.end_reason;
+  EXPECT_LT(r.propellant_kg, 1.35 * kPlanPropellantKg);
+}
+
+TEST(PlanLaws, LqrDocksInTheIdealCase) {
+  const RunResult r = fly_with_law("lqr");
+  EXPECT_TRUE(r.docked) << r.end_reason;
+  EXPECT_LT(r.propellant_kg, 1.15 * kPlanPropellantKg);
+}
+
+TEST(PlanLaws, RelativeLambertFliesTheTwoImpulseLegs) {
+  const Scenario plain = load_scenario(kNominal, thesis_case());
+  std::vector<std::string> o = thesis_case();
+  for (const std::string& l : law_overrides(plain, "relative_lambert")) o.push_back(l);
+  const Scenario s = load_scenario(kNominal, o);
+  EXPECT_EQ(s.gnc.plan.phases[1].maneuver, Maneuver::kHohmann);
+  EXPECT_EQ(s.gnc.plan.phases[3].maneuver, Maneuver::kRadialBoost);
+  EXPECT_EQ(s.gnc.plan.phases[1].duration_orbits, 0.5);
+  EXPECT_THROW(law_overrides(plain, "no_such_law"), ConfigError);
+}
+
+TEST(PlanLaws, RelativeLambertIsRejectedOnAWholeOrbitAltitudeChange) {
+  try {
+    load_scenario(kNominal, {"gnc.plan.legs.1.guidance=relative_lambert"});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("gnc.plan.legs[1].guidance"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

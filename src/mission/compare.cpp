@@ -1,0 +1,177 @@
+#include "mission/compare.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+
+namespace rvd {
+namespace {
+
+bool is_transfer(Maneuver m) {
+  switch (m) {
+    case Maneuver::kTangentialTransfer:
+    case Maneuver::kRadialTransfer:
+    case Maneuver::kHohmann:
+    case Maneuver::kRadialBoost:
+    case Maneuver::kFlyAround:
+    case Maneuver::kCwTransfer:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// How close a phase ended to where it should: position and speed error of
+// the true state at the end against the phase's end point at rest. Only
+// for the phases that end on a point (transfers, holds, lines to a point).
+bool accuracy(const PlanPhase& ph, const PhaseRecord& r, double* dr, double* dv) {
+  if (!(is_transfer(ph.maneuver) || ph.maneuver == Maneuver::kHold ||
+        (ph.maneuver == Maneuver::kStraightLine && !ph.docking))) {
+    return false;
+  }
+  *dr = (r.end_r_CT_H_m - ph.target_H_m).norm();
+  *dv = r.end_v_CT_H_mps.norm();
+  return true;
+}
+
+}  // namespace
+
+const std::vector<std::string>& comparable_laws() {
+  static const std::vector<std::string> laws = {"continuous_lambert", "modified_zemzev", "lqr",
+                                                "relative_lambert"};
+  return laws;
+}
+
+std::vector<std::string> law_overrides(const Scenario& s, const std::string& law) {
+  bool known = false;
+  for (const std::string& l : comparable_laws()) known = known || l == law;
+  if (!known) {
+    std::string list;
+    for (const std::string& l : comparable_laws()) list += (list.empty() ? "" : ", ") + l;
+    throw ConfigError("--laws: unknown law '" + law + "' (known: " + list + ")");
+  }
+  std::vector<std::string> o;
+  const bool impulsive = law == "relative_lambert";
+  const bool tracking = law == "modified_zemzev" || law == "lqr";
+  for (const PlanPhase& ph : s.gnc.plan.phases) {
+    const std::string leg = "gnc.plan.legs." + std::to_string(ph.leg) + ".";
+    if (ph.maneuver == Maneuver::kHold) {
+      o.push_back(leg + "hold.guidance=" + (tracking ? law : std::string("continuous_lambert")));
+      continue;
+    }
+    if (!is_transfer(ph.maneuver)) continue;
+    o.push_back(leg + "guidance=" + law);
+    // The thesis' two-impulse legs for the relative Lambert law (a whole
+    // orbit is singular for it), the continuous ones for the others.
+    if (impulsive && ph.maneuver == Maneuver::kTangentialTransfer) {
+      o.push_back(leg + "maneuver=hohmann");
+      o.push_back(leg + "duration_orbits=0.5");
+    } else if (impulsive && ph.maneuver == Maneuver::kRadialTransfer) {
+      o.push_back(leg + "maneuver=radial_boost");
+      o.push_back(leg + "duration_orbits=0.5");
+    } else if (!impulsive && ph.maneuver == Maneuver::kHohmann) {
+      o.push_back(leg + "maneuver=tangential_transfer");
+      o.push_back(leg + "duration_orbits=1.0");
+    } else if (!impulsive && ph.maneuver == Maneuver::kRadialBoost) {
+      o.push_back(leg + "maneuver=radial_transfer");
+      o.push_back(leg + "duration_orbits=1.0");
+    }
+  }
+  return o;
+}
+
+std::vector<std::string> ideal_overrides() {
+  return {"gnc.navigation=ideal",
+          "sensors.errors=false",
+          "actuators.rcs.errors.magnitude_bias_sigma_N=0",
+          "actuators.rcs.errors.magnitude_random_sigma_N=0",
+          "actuators.rcs.errors.misalignment_bias_sigma_deg=0",
+          "actuators.rcs.errors.misalignment_random_sigma_deg=0",
+          "actuators.wheels.errors.misalignment_sigma_deg=0",
+          "actuators.wheels.errors.inertia_scale_sigma=0",
+          "actuators.wheels.errors.torque_scale_sigma=0"};
+}
+
+void write_comparison(const std::string& dir, const std::vector<CompareEntry>& entries,
+                      bool errors) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  nlohmann::ordered_json j;
+  j["errors"] = errors;
+  j["runs"] = nlohmann::ordered_json::array();
+  std::string md = std::string("# Guidance law comparison (") +
+                   (errors ? "with the scenario's errors" : "ideal") + ")\n\n";
+  md +=
+      "| law | docked | end | propellant kg | delta-V m/s | closing m/s | lateral m/s | "
+      "offset m | attitude deg | rate deg/s |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string csv =
+      "law,docked,end_reason,propellant_kg,delta_v_mps,closing_speed_mps,lateral_speed_mps,"
+      "lateral_misalignment_m,angular_misalignment_deg,angular_rate_deg_s\n";
+  std::string phases_md =
+      "\n## Per phase: delta-V [m/s] and accuracy at the end point (position m / speed m/s)\n\n"
+      "| law | phase | maneuver | guidance | delta-V | propellant kg | end error m | end speed "
+      "m/s |\n|---|---|---|---|---|---|---|---|\n";
+  for (const CompareEntry& e : entries) {
+    const RunResult& r = e.result;
+    const PortRelative& c = r.contact.at;
+    md += "| " + e.law + " | " + (r.docked ? "yes" : "no") + " | " + r.end_reason + " | " +
+          fmt("%.3f", r.propellant_kg) + " | " + fmt("%.4f", r.delta_v_mps) + " | ";
+    csv += e.law + "," + (r.docked ? "1" : "0") + "," + r.end_reason + "," +
+           fmt("%.6f", r.propellant_kg) + "," + fmt("%.6f", r.delta_v_mps) + ",";
+    if (r.contact.happened) {
+      md += fmt("%.4f", c.closing_speed_mps) + " | " + fmt("%.4f", c.lateral_speed_mps) + " | " +
+            fmt("%.4f", c.lateral_m) + " | " + fmt("%.3f", c.angular_misalignment_deg) + " | " +
+            fmt("%.4f", c.angular_rate_deg_s) + " |\n";
+      csv += fmt("%.6f", c.closing_speed_mps) + "," + fmt("%.6f", c.lateral_speed_mps) + "," +
+             fmt("%.6f", c.lateral_m) + "," + fmt("%.6f", c.angular_misalignment_deg) + "," +
+             fmt("%.6f", c.angular_rate_deg_s) + "\n";
+    } else {
+      md += "- | - | - | - | - |\n";
+      csv += ",,,,\n";
+    }
+    nlohmann::ordered_json run;
+    run["law"] = e.law;
+    run["summary"] = nlohmann::ordered_json::parse(summary_json(e.scenario, r));
+    nlohmann::ordered_json acc = nlohmann::ordered_json::array();
+    const std::vector<PlanPhase>& plan = e.scenario.gnc.plan.phases;
+    for (std::size_t i = 0; i < r.phases.size() && i < plan.size(); ++i) {
+      const PhaseRecord& p = r.phases[i];
+      double dr = 0.0, dv = 0.0;
+      const bool has = accuracy(plan[i], p, &dr, &dv);
+      phases_md += "| " + e.law + " | " + p.name + " | " + maneuver_name(plan[i].maneuver) + " | " +
+                   guidance_law_name(plan[i].law) + " | " + fmt("%.4f", p.delta_v_mps) + " | " +
+                   fmt("%.3f", p.propellant_kg) + " | " +
+                   (has ? fmt("%.3f", dr) : std::string("-")) + " | " +
+                   (has ? fmt("%.4f", dv) : std::string("-")) + " |\n";
+      nlohmann::ordered_json a{{"phase", p.name},
+                               {"maneuver", maneuver_name(plan[i].maneuver)},
+                               {"guidance", guidance_law_name(plan[i].law)}};
+      if (has) {
+        a["position_error_m"] = dr;
+        a["speed_error_mps"] = dv;
+      }
+      acc.push_back(a);
+    }
+    run["phase_accuracy"] = acc;
+    j["runs"].push_back(run);
+  }
+  auto write = [&](const char* name, const std::string& text) {
+    std::ofstream out(fs::path(dir) / name, std::ios::binary | std::ios::trunc);
+    if (!out) throw RuntimeError((fs::path(dir) / name).string() + ": cannot open for writing");
+    out << text;
+  };
+  write("compare.md", md + phases_md);
+  write("compare.csv", csv);
+  write("compare.json", j.dump(2) + "\n");
+}
+
+}  // namespace rvd

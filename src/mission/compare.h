@@ -1,0 +1,38 @@
+// `rvdsim compare`: the same scenario flown once per guidance law (thesis
+// §4.2, Figs. 4.13-4.18), ideal or with the scenario's errors, and a table of
+// the results (docking, contact conditions, propellant, delta-V per phase,
+// maneuver accuracy at each waypoint) as markdown, CSV and JSON.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mission/run.h"
+#include "mission/scenario.h"
+
+namespace rvd {
+
+// The laws a comparison can select for the transfers and holds.
+const std::vector<std::string>& comparable_laws();
+
+// The --set overrides that make `scenario` fly `law` on every transfer leg
+// (and on the holds, for the tracking laws): the relative Lambert law flies
+// the thesis' two-impulse legs (Hohmann-like, radial boost: half an orbit,
+// §3.1.1) in place of the continuous ones, the continuous laws the reverse.
+// Throws ConfigError for an unknown law.
+std::vector<std::string> law_overrides(const Scenario& scenario, const std::string& law);
+
+// The ideal case: ideal navigation, error-free sensors and actuators.
+std::vector<std::string> ideal_overrides();
+
+struct CompareEntry {
+  std::string law;
+  Scenario scenario;
+  RunResult result;
+};
+
+// The table files compare.md, compare.csv, compare.json in `dir`.
+void write_comparison(const std::string& dir, const std::vector<CompareEntry>& entries,
+                      bool errors);
+
+}  // namespace rvd
