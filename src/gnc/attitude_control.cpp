@@ -72,6 +72,20 @@ AttitudeLqr::AttitudeLqr(const AttitudeLqrParams& params) : params_(params) {
     throw RuntimeError("AttitudeLqr: r_weight must be finite and > 0");
   if (!(params.integral_weight >= 0.0) || !std::isfinite(params.integral_weight))
     throw RuntimeError("AttitudeLqr: integral_weight must be finite and >= 0");
+  if (params.law == AttitudeLaw::kPid) {
+    if (!(params.pid_natural_freq_rad_s > 0.0) || !(params.pid_damping > 0.0) ||
+        !(params.pid_integral_time_s >= 0.0))
+      throw RuntimeError("AttitudePid: natural frequency and damping must be > 0");
+    K_.setZero();
+    if (params.pid_integral_time_s > 0.0) {
+      const double wn2 = params.pid_natural_freq_rad_s * params.pid_natural_freq_rad_s;
+      for (int i = 0; i < 3; ++i) {
+        const double ki = 2.0 * wn2 * params.J_B(i, i) / params.pid_integral_time_s;
+        integral_limit_[i] = params.integral_max_torque_Nm / ki;
+      }
+    }
+    return;
+  }
   const AttitudeLinearModel model = attitude_linear_model(params.J_B, params.orbit_rate_rad_s);
   const Eigen::MatrixXd R = params.r_weight * Eigen::MatrixXd::Identity(3, 3);
   if (params.integral_weight == 0.0) {
@@ -96,7 +110,11 @@ AttitudeLqr::AttitudeLqr(const AttitudeLqrParams& params) : params_(params) {
 }
 
 void AttitudeLqr::integrate(const Quat& q_HB_in, double dt_s) {
-  if (params_.integral_weight == 0.0) return;
+  if (params_.law == AttitudeLaw::kPid) {
+    if (params_.pid_integral_time_s <= 0.0) return;
+  } else if (params_.integral_weight == 0.0) {
+    return;
+  }
   Quat q_HB = q_HB_in.normalized();
   if (q_HB.w() < 0.0) q_HB.coeffs() *= -1.0;
   integral_ += q_HB.vec() * dt_s;
@@ -116,6 +134,19 @@ Vec3 AttitudeLqr::torque(const Quat& q_HB_in, const Vec3& omega_BN_B,
   Vec6 x;
   x.head<3>() = q_HB.vec();
   x.tail<3>() = omega_BN_B - R_BH * w_o;  // omega_BH_B, Eq. 2.67
+
+  if (params_.law == AttitudeLaw::kPid) {
+    // Eq. 2.64 per body axis on the quaternion error, with the same wheel
+    // gyroscopic compensation as the LQR.
+    const Vec3 kp = 2.0 * params_.pid_natural_freq_rad_s * params_.pid_natural_freq_rad_s *
+                    params_.J_B.diagonal();
+    const Vec3 kd =
+        2.0 * params_.pid_damping * params_.pid_natural_freq_rad_s * params_.J_B.diagonal();
+    const Vec3 ki =
+        params_.pid_integral_time_s > 0.0 ? Vec3(kp / params_.pid_integral_time_s) : Vec3::Zero();
+    return -kp.cwiseProduct(x.head<3>()) - kd.cwiseProduct(x.tail<3>()) -
+           ki.cwiseProduct(integral_) + omega_BN_B.cross(wheel_momentum_B);
+  }
 
   // The LQR was designed on the h = 0 model. Adding omega x h removes the
   // wheels' gyroscopic term -omega x h of Eq. 3.40 exactly, so the loop sees

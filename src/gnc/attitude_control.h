@@ -13,8 +13,23 @@
 
 namespace rvd {
 
+// gnc.attitude.law: the LQR, or the PID on the quaternion error of thesis
+// Eq. 2.64-2.65 (u = Kp e + Ki int e + Kd de/dt, e = vector part of
+// q_err = q_BE^-1 q_des; here e is the vector part of q_RB with the sign of
+// the LQR's state, and de/dt is replaced by the body rate relative to the
+// reference, omega_BH_B ~ 2 de/dt, which needs no differencing of noisy
+// attitudes).
+enum class AttitudeLaw { kLqr, kPid };
+
 struct AttitudeLqrParams {
-  Mat3 J_B = Mat3::Identity();  // the flight software's inertia knowledge [kg m^2]
+  AttitudeLaw law = AttitudeLaw::kLqr;
+  // PID gains per body axis from a second-order response of each axis:
+  // Kp = 2 wn^2 J_ii (e ~ theta / 2), Kd = 2 zeta wn J_ii, and the integral
+  // Ki = Kp / integral_time_s, clamped like the LQR's integral below.
+  double pid_natural_freq_rad_s = 0.02;
+  double pid_damping = 0.9;
+  double pid_integral_time_s = 500.0;  // 0: no integral action
+  Mat3 J_B = Mat3::Identity();         // the flight software's inertia knowledge [kg m^2]
   double orbit_rate_rad_s = 1.1085e-3;
   double q_weight = 0.045;  // Q = q_weight I (6x6)
   double r_weight = 1.0;    // R = r_weight I (3x3)

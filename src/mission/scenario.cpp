@@ -723,7 +723,14 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
       pwm.fail("period_s", "must be a whole number of control periods");
   }
   const ConfigNode att = gnc.child("attitude");
-  att.choice("law", {"lqr"});
+  g.attitude.law =
+      att.choice("law", {"lqr", "pid"}) == "pid" ? AttitudeLaw::kPid : AttitudeLaw::kLqr;
+  // PID tuning (thesis Eq. 2.64-2.65), all optional.
+  g.attitude.pid_natural_freq_rad_s =
+      att.number("pid_natural_freq_rad_s", g.attitude.pid_natural_freq_rad_s, Range::positive());
+  g.attitude.pid_damping = att.number("pid_damping", g.attitude.pid_damping, Range::positive());
+  g.attitude.pid_integral_time_s =
+      att.number("pid_integral_time_s", g.attitude.pid_integral_time_s, Range::non_negative());
   g.attitude.J_B = c.inertia_B;
   g.attitude.orbit_rate_rad_s = w0;
   g.attitude.q_weight = att.number("q_weight", Range::positive());

@@ -491,3 +491,31 @@ TEST(PlanLaws, RelativeLambertIsRejectedOnAWholeOrbitAltitudeChange) {
 
 }  // namespace
 }  // namespace rvd
+
+namespace rvd {
+namespace {
+
+TEST(PlanLaws, RbarFlyAroundPlanDocksInTheIdealCase) {
+  // config/rbar_flyaround.yaml: CW transfer below V-bar, forced R-bar line,
+  // fly-around onto V-bar, V-bar docking; the thesis-comparable ideal case.
+  const Scenario s =
+      load_scenario(std::string(RVDSIM_SOURCE_DIR) + "/config/rbar_flyaround.yaml", thesis_case());
+  const RunResult r = run_mission(s, {});
+  EXPECT_TRUE(r.docked) << r.end_reason;
+  ASSERT_EQ(r.phases.size(), s.gnc.plan.phases.size());
+  const PhaseRecord& rbar = r.phases[7];
+  EXPECT_EQ(rbar.name, "rbar_approach");
+  EXPECT_LT((rbar.end_r_CT_H_m - Vec3(-50, 0, 50)).norm(), 1.5);
+  const PhaseRecord& fly = r.phases[9];
+  EXPECT_EQ(fly.name, "fly_around");
+  EXPECT_LT((fly.end_r_CT_H_m - Vec3(-70, 0, 0)).norm(), 2.0);
+}
+
+TEST(PlanLaws, AttitudeLawIsSelectable) {
+  EXPECT_EQ(load_scenario(kNominal, {"gnc.attitude.law=pid"}).gnc.attitude.law, AttitudeLaw::kPid);
+  EXPECT_EQ(load_scenario(kNominal, {}).gnc.attitude.law, AttitudeLaw::kLqr);
+  EXPECT_THROW(load_scenario(kNominal, {"gnc.attitude.law=bangbang"}), ConfigError);
+}
+
+}  // namespace
+}  // namespace rvd
