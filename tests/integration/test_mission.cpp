@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/cw.h"
+#include "mission/compare.h"
 #include "mission/run.h"
 #include "mission/scenario.h"
 
@@ -123,7 +124,7 @@ TEST_F(NominalMission, PhasesRunInOrderAndEndWhereTheyShould) {
   for (const char* sk : {"station_keeping_s2", "station_keeping_s3"}) {
     const PhaseRecord* p = find_phase(r, sk);
     const Vec3 wp = std::string(sk) == "station_keeping_s2" ? Vec3(-3000, 0, 0) : Vec3(-500, 0, 0);
-    EXPECT_LT((p->end_r_CT_H_m - wp).norm(), scenario_->gnc.plan.hold_position_tol_m) << sk;
+    EXPECT_LT((p->end_r_CT_H_m - wp).norm(), scenario_->gnc.plan.phases[2].position_tol_m) << sk;
   }
   // Per-phase delta-V against the ideal plan (thesis §3.1.1): within 5 %.
   EXPECT_NEAR(raise->delta_v_mps, 1.6628, 0.05 * 1.6628);
@@ -431,6 +432,89 @@ TEST(Mission, GpsTimeAtTheScenarioEpoch) {
   EXPECT_EQ(f.gps.week, 2410);
   EXPECT_EQ(f.gps.leap_seconds_s, 18);
   EXPECT_NEAR(f.gps.time_of_week_s, 453618.0, 1e-5);  // time error sigma 1e-7 s
+}
+
+}  // namespace
+}  // namespace rvd
+
+namespace rvd {
+namespace {
+
+// Law selection per leg (rvdsim compare's overrides), one mission per test
+// on the thesis-comparable ideal case (CW truth, ideal navigation).
+RunResult fly_with_law(const std::string& law) {
+  const Scenario plain = load_scenario(kNominal, thesis_case());
+  std::vector<std::string> o = thesis_case();
+  for (const std::string& l : law_overrides(plain, law)) o.push_back(l);
+  const Scenario s = load_scenario(kNominal, o);
+  for (const PlanPhase& p : s.gnc.plan.phases) {
+    if (p.maneuver == Maneuver::kTangentialTransfer || p.maneuver == Maneuver::kRadialTransfer ||
+        p.maneuver == Maneuver::kHohmann || p.maneuver == Maneuver::kRadialBoost) {
+      EXPECT_EQ(guidance_law_name(p.law), law) << p.name;
+    }
+  }
+  return run_mission(s, {});
+}
+
+TEST(PlanLaws, ModifiedZemZevDocksInTheIdealCase) {
+  const RunResult r = fly_with_law("modified_zemzev");
+  EXPECT_TRUE(r.docked) << r.end_reason;
+  EXPECT_LT(r.propellant_kg, 1.35 * kPlanPropellantKg);
+}
+
+TEST(PlanLaws, LqrDocksInTheIdealCase) {
+  const RunResult r = fly_with_law("lqr");
+  EXPECT_TRUE(r.docked) << r.end_reason;
+  EXPECT_LT(r.propellant_kg, 1.15 * kPlanPropellantKg);
+}
+
+TEST(PlanLaws, RelativeLambertFliesTheTwoImpulseLegs) {
+  const Scenario plain = load_scenario(kNominal, thesis_case());
+  std::vector<std::string> o = thesis_case();
+  for (const std::string& l : law_overrides(plain, "relative_lambert")) o.push_back(l);
+  const Scenario s = load_scenario(kNominal, o);
+  EXPECT_EQ(s.gnc.plan.phases[1].maneuver, Maneuver::kHohmann);
+  EXPECT_EQ(s.gnc.plan.phases[3].maneuver, Maneuver::kRadialBoost);
+  EXPECT_EQ(s.gnc.plan.phases[1].duration_orbits, 0.5);
+  EXPECT_THROW(law_overrides(plain, "no_such_law"), ConfigError);
+}
+
+TEST(PlanLaws, RelativeLambertIsRejectedOnAWholeOrbitAltitudeChange) {
+  try {
+    load_scenario(kNominal, {"gnc.plan.legs.1.guidance=relative_lambert"});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("gnc.plan.legs[1].guidance"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rvd
+
+namespace rvd {
+namespace {
+
+TEST(PlanLaws, RbarFlyAroundPlanDocksInTheIdealCase) {
+  // config/rbar_flyaround.yaml: CW transfer below V-bar, forced R-bar line,
+  // fly-around onto V-bar, V-bar docking; the thesis-comparable ideal case.
+  const Scenario s =
+      load_scenario(std::string(RVDSIM_SOURCE_DIR) + "/config/rbar_flyaround.yaml", thesis_case());
+  const RunResult r = run_mission(s, {});
+  EXPECT_TRUE(r.docked) << r.end_reason;
+  ASSERT_EQ(r.phases.size(), s.gnc.plan.phases.size());
+  const PhaseRecord& rbar = r.phases[7];
+  EXPECT_EQ(rbar.name, "rbar_approach");
+  EXPECT_LT((rbar.end_r_CT_H_m - Vec3(-50, 0, 50)).norm(), 1.5);
+  const PhaseRecord& fly = r.phases[9];
+  EXPECT_EQ(fly.name, "fly_around");
+  EXPECT_LT((fly.end_r_CT_H_m - Vec3(-70, 0, 0)).norm(), 2.0);
+}
+
+TEST(PlanLaws, AttitudeLawIsSelectable) {
+  EXPECT_EQ(load_scenario(kNominal, {"gnc.attitude.law=pid"}).gnc.attitude.law, AttitudeLaw::kPid);
+  EXPECT_EQ(load_scenario(kNominal, {}).gnc.attitude.law, AttitudeLaw::kLqr);
+  EXPECT_THROW(load_scenario(kNominal, {"gnc.attitude.law=bangbang"}), ConfigError);
 }
 
 }  // namespace
