@@ -46,6 +46,23 @@ add_test(NAME cli.short_run_with_plots
 set_tests_properties(cli.bad_override_type cli.missing_key_in_file cli.unknown_key_in_file cli.missing_file
   cli.out_of_range cli.short_run_with_plots PROPERTIES TIMEOUT 300)
 
+# Monte Carlo campaigns (docs/montecarlo.md): errors in the campaign file and
+# options, a tiny campaign on two threads, one run re-run alone, resume.
+set(campaign ${PROJECT_SOURCE_DIR}/config/montecarlo.yaml)
+add_test(NAME cli.mc_bad_campaign
+  COMMAND ${expect} 2 "bad_campaign.yaml:9:14: dispersions.configuration\\[0\\].sigma must be >= 0$" --
+          $<TARGET_FILE:rvdsim> mc ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_campaign.yaml)
+add_test(NAME cli.mc_bad_range
+  COMMAND ${expect} 2 "^rvdsim: --run-range 5: must be a:b" --
+          $<TARGET_FILE:rvdsim> mc ${campaign} --run-range 5)
+add_test(NAME cli.mc_bad_run
+  COMMAND ${expect} 2 "^rvdsim: --run 7: the campaign has 3 runs" --
+          $<TARGET_FILE:rvdsim> mc ${campaign} --runs 3 --run 7)
+add_test(NAME cli.mc_tiny_campaign
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mc.sh $<TARGET_FILE:rvdsim> ${campaign})
+set_tests_properties(cli.mc_bad_campaign cli.mc_bad_range cli.mc_bad_run cli.mc_tiny_campaign
+  PROPERTIES TIMEOUT 300)
+
 # The flight software over TCP (docs/link.md): the same run folder in process,
 # over --link tcp and as two processes; link errors end both programs
 # cleanly; the Python example client holds a station-keeping point. Every

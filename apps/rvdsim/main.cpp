@@ -4,7 +4,9 @@
 // alone, a TCP server for a flight-software client such as rvdgnc
 // (docs/link.md).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +16,7 @@
 
 #include "common/error.h"
 #include "link/tcp.h"
+#include "mission/campaign.h"
 #include "mission/link_run.h"
 #include "mission/run.h"
 #include "mission/scenario.h"
@@ -116,7 +119,82 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 65535));
   link_options(serve);
 
+  // ---- rvdsim mc: Monte Carlo campaigns (docs/montecarlo.md).
+  struct McArgs {
+    std::string campaign;
+    std::string output;
+    std::vector<std::string> overrides;
+    std::int64_t runs = 0;
+    int jobs = 1;
+    std::int64_t run = -1;
+    std::string range;
+    bool quiet = false;
+  } mc_args;
+  CLI::App* mc = app.add_subcommand("mc", "run a Monte Carlo campaign (docs/montecarlo.md)");
+  mc->add_option("campaign", mc_args.campaign, "campaign YAML file")->required();
+  mc->add_option("-o,--output", mc_args.output, "campaign folder (default out/<campaign name>)");
+  mc->add_option("--runs", mc_args.runs, "number of runs (default: campaign.runs)")
+      ->check(CLI::PositiveNumber);
+  mc->add_option("--jobs,-j", mc_args.jobs, "runs in parallel on this many threads")
+      ->check(CLI::Range(1, 1024));
+  mc->add_option("--run", mc_args.run, "re-run this one run (index from 0), even if finished")
+      ->check(CLI::NonNegativeNumber);
+  mc->add_option("--run-range", mc_args.range,
+                 "only runs a <= i < b (a:b), for batch schedulers; finished ones are skipped");
+  mc->add_option("--set", mc_args.overrides,
+                 "override a scenario key for every run: path.to.key=value")
+      ->take_all()
+      ->allow_extra_args(false);
+  mc->add_flag("--quiet", mc_args.quiet, "no progress line");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (mc->parsed()) {
+    try {
+      rvd::Campaign campaign = rvd::load_campaign(mc_args.campaign, mc_args.overrides);
+      if (mc_args.runs > 0) campaign.runs = mc_args.runs;
+      rvd::CampaignOptions o;
+      o.output_dir = mc_args.output.empty() ? "out/" + campaign.name : mc_args.output;
+      o.jobs = mc_args.jobs;
+      o.progress = !mc_args.quiet;
+      o.first = 0;
+      o.last = campaign.runs;
+      if (mc_args.run >= 0) {
+        if (mc_args.run >= campaign.runs) {
+          throw rvd::ConfigError("--run " + std::to_string(mc_args.run) + ": the campaign has " +
+                                 std::to_string(campaign.runs) + " runs (0 to " +
+                                 std::to_string(campaign.runs - 1) + ")");
+        }
+        o.first = mc_args.run;
+        o.last = mc_args.run + 1;
+        o.force = true;
+      } else if (!mc_args.range.empty()) {
+        long long a = -1, b = -1;
+        char tail = 0;
+        if (std::sscanf(mc_args.range.c_str(), "%lld:%lld%c", &a, &b, &tail) != 2 || a < 0 ||
+            b < a) {
+          throw rvd::ConfigError("--run-range " + mc_args.range +
+                                 ": must be a:b with 0 <= a <= b (runs a to b - 1)");
+        }
+        o.first = std::min<std::int64_t>(a, campaign.runs);
+        o.last = std::min<std::int64_t>(b, campaign.runs);
+      }
+      const rvd::CampaignOutcome out = rvd::run_campaign(campaign, o);
+      std::printf(
+          "rvdsim mc: %lld runs flown, %lld already finished, %lld not docked; "
+          "%.1f s wall, %.2f s per run on %d job(s)\n",
+          static_cast<long long>(out.ran), static_cast<long long>(out.skipped),
+          static_cast<long long>(out.failed), out.wall_time_s, out.mean_run_wall_time_s, o.jobs);
+      std::printf("  campaign folder   %s (campaign.json, report.md)\n", o.output_dir.c_str());
+      return 0;
+    } catch (const rvd::ConfigError& e) {
+      std::fprintf(stderr, "rvdsim: %s\n", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rvdsim: error: %s\n", e.what());
+      return 1;
+    }
+  }
 
   try {
     const rvd::Scenario scenario = rvd::load_scenario(scenario_file, overrides);

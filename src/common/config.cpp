@@ -368,6 +368,11 @@ bool ConfigNode::has(const std::string& key) const {
   return find_entry(node_, key).has_value();
 }
 
+bool ConfigNode::is_list(const std::string& key) const {
+  const auto entry = find_entry(node_, key);
+  return entry && entry->value.IsSequence();
+}
+
 std::string ConfigNode::key_path(const std::string& key) const {
   return join(path_, key);
 }
@@ -562,6 +567,12 @@ Vec3 ConfigNode::as_vec3(Range each) const {
     }
   }
   return v;
+}
+
+std::string ConfigNode::as_text() const {
+  doc_->mark_used(path_);
+  if (!node_.IsScalar()) fail_here("must be a string (got " + describe(node_) + ")");
+  return node_.Scalar();
 }
 
 double ConfigNode::as_number(Range range) const {

@@ -53,6 +53,8 @@ class ConfigNode {
   [[noreturn]] void fail_here(const std::string& problem) const;
 
   bool has(const std::string& key) const;
+  // True when key is present and holds a list.
+  bool is_list(const std::string& key) const;
 
   // Nested mappings.
   ConfigNode child(const std::string& key) const;
@@ -84,6 +86,8 @@ class ConfigNode {
 
   // This node's own value when it is a scalar item of a sequence.
   double as_number(Range range = Range::any()) const;
+  // This node's own value when it is a string item of a sequence.
+  std::string as_text() const;
   // This node's own value when it is a list of 3 numbers inside a sequence.
   Vec3 as_vec3(Range each = Range::any()) const;
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -105,6 +106,12 @@ RiccatiSolution solve_lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   double rcond = 0.0;
   int info = 0;
 
+  // One call at a time in the process: libslicot keeps SAVEd Fortran locals
+  // (MB01PD's FIRST/BIGNUM/SMLNUM, IB01*, BB01AD, BB02AD: `nm libslicot.a`),
+  // so concurrent calls from Monte Carlo threads would race on them. The
+  // call is microseconds and happens only when a gain is computed.
+  static std::mutex slicot_mutex;
+  std::lock_guard<std::mutex> slicot_lock(slicot_mutex);
   sb02od_("C", "B", "N", "U", "Z", "S", &n, &m, &p, a.data(), &n, b.data(), &n, q.data(), &n,
           r.data(), &m, &l_dummy, &ldl, &rcond, x.data(), &n, alfar.data(), alfai.data(),
           beta.data(), s.data(), &lds, t.data(), &lds, u.data(), &n2, &tol, iwork.data(),

@@ -453,6 +453,7 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   w.r0_CT_H_m = initial.vec3("r_CT_H_m");
   w.v0_natural_drift = !initial.has("v_CT_H_mps");
   w.v0_CT_H_mps = initial.vec3("v_CT_H_mps", Vec3::Zero(), Range::any());
+  w.v0_offset_CT_H_mps = initial.vec3("v_offset_CT_H_mps", Vec3::Zero(), Range::any());
   w.q0_HB = quat_from_rotation_vector(
       initial.vec3("attitude_error_deg", Range::between(-180, 180)) * kDegToRad);
   w.omega0_BH_B = initial.vec3("rate_error_deg_s", Range::between(-10, 10)) * kDegToRad;

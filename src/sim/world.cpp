@@ -99,6 +99,12 @@ World::World(const WorldParams& params)
     const double speed = std::sqrt(params.environment.gravity.mu_m3_s2 / r_C.norm());
     truth_.rv_CN_N.tail<3>() = speed * normal.cross(r_C).normalized();
   }
+  if (!params.v0_offset_CT_H_mps.isZero(0.0)) {
+    // A velocity change in the Hill frame is the same change, rotated, of the
+    // inertial velocity (the frame's rotation term depends on position only).
+    truth_.v_CT_H += params.v0_offset_CT_H_mps;
+    truth_.rv_CN_N.tail<3>() += hill.dcm_HN.transpose() * params.v0_offset_CT_H_mps;
+  }
   truth_.mass_kg = params.chaser.mass_kg;
   truth_.wheel_momentum_Nms = WheelValues::Zero(n_wheels);
   const Quat q_NH(hill.dcm_HN.transpose());

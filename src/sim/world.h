@@ -105,6 +105,9 @@ struct WorldParams {
   // truth [1.5 w z, 0, 0]; in nonlinear truth a circular orbit through the
   // initial position, in the target's orbit plane.
   bool v0_natural_drift = false;
+  // Added to the initial relative velocity above (an injection error, Hill
+  // frame), whichever way that was set.
+  Vec3 v0_offset_CT_H_mps = Vec3::Zero();
   Quat q0_HB = Quat::Identity();    // attitude relative to the Hill frame
   Vec3 omega0_BH_B = Vec3::Zero();  // rate relative to the Hill frame
 };

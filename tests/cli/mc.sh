@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# rvdsim mc on a tiny campaign (100 s runs): two threads, one run re-run
+# alone gives the same files, a second invocation flies nothing.
+#   mc.sh RVDSIM CAMPAIGN
+set -eu
+rvdsim=$1
+campaign=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+short=(--set sim.duration_s=100 --quiet)
+timeout 120 "$rvdsim" mc "$campaign" --runs 3 --jobs 2 -o "$dir/all" "${short[@]}" >"$dir/out1"
+grep -q "3 runs flown, 0 already finished" "$dir/out1"
+timeout 120 "$rvdsim" mc "$campaign" --runs 3 --run 1 -o "$dir/one" "${short[@]}" >/dev/null
+for f in dispersions.json scenario.yaml; do
+  cmp "$dir/all/runs/000001/$f" "$dir/one/runs/000001/$f"
+done
+diff <(grep -v wall_time_s "$dir/all/runs/000001/summary.json") \
+     <(grep -v wall_time_s "$dir/one/runs/000001/summary.json")
+timeout 120 "$rvdsim" mc "$campaign" --runs 3 --jobs 2 -o "$dir/all" "${short[@]}" >"$dir/out2"
+grep -q "0 runs flown, 3 already finished" "$dir/out2"
+test -s "$dir/all/campaign.json"
+test -s "$dir/all/report.md"
+echo "ok: mc runs, re-run alone, resume"
