@@ -481,3 +481,24 @@ TEST(CampaignAggregate, WilsonIntervalAndPercentiles) {
 
 }  // namespace
 }  // namespace rvd
+
+namespace rvd {
+namespace {
+
+// chaser.initial.v_offset_CT_H_mps adds to the initial relative velocity in
+// both truths, natural drift or not.
+TEST(InitialVelocityOffset, AddsToTheHillVelocityInBothTruths) {
+  const std::string nominal = kConfig + "/nominal.yaml";
+  for (const char* truth : {"sim.truth=cw", "sim.truth=nonlinear"}) {
+    const Scenario base = load_scenario(nominal, {truth});
+    const Scenario off =
+        load_scenario(nominal, {truth, "chaser.initial.v_offset_CT_H_mps=[0.01, -0.02, 0.005]"});
+    const World a(base.world), b(off.world);
+    const Vec3 dv = b.truth().v_CT_H - a.truth().v_CT_H;
+    EXPECT_NEAR((dv - Vec3(0.01, -0.02, 0.005)).norm(), 0.0, 1e-9) << truth;
+    EXPECT_NEAR((b.truth().r_CT_H - a.truth().r_CT_H).norm(), 0.0, 1e-6) << truth;
+  }
+}
+
+}  // namespace
+}  // namespace rvd
