@@ -129,6 +129,7 @@ int main(int argc, char** argv) {
     std::int64_t run = -1;
     std::string range;
     bool quiet = false;
+    bool no_plot = false;
   } mc_args;
   CLI::App* mc = app.add_subcommand("mc", "run a Monte Carlo campaign (docs/montecarlo.md)");
   mc->add_option("campaign", mc_args.campaign, "campaign YAML file")->required();
@@ -146,6 +147,8 @@ int main(int argc, char** argv) {
       ->take_all()
       ->allow_extra_args(false);
   mc->add_flag("--quiet", mc_args.quiet, "no progress line");
+  mc->add_flag("--no-plot", mc_args.no_plot,
+               "do not make propellant.png and contact.png (tools/plot_campaign.py)");
 
   CLI11_PARSE(app, argc, argv);
 
@@ -186,6 +189,16 @@ int main(int argc, char** argv) {
           static_cast<long long>(out.ran), static_cast<long long>(out.skipped),
           static_cast<long long>(out.failed), out.wall_time_s, out.mean_run_wall_time_s, o.jobs);
       std::printf("  campaign folder   %s (campaign.json, report.md)\n", o.output_dir.c_str());
+      if (mc_args.no_plot) return 0;
+      const char* env = std::getenv("RVDSIM_TOOLS_DIR");
+      const std::string script =
+          std::string(env ? env : RVDSIM_DEFAULT_TOOLS_DIR) + "/plot_campaign.py";
+      const std::string command = "/usr/bin/python3 '" + script + "' '" + o.output_dir + "'";
+      if (!std::filesystem::exists(script) || std::system(command.c_str()) != 0) {
+        std::fprintf(stderr, "rvdsim: plotting failed (%s); the campaign folder is complete\n",
+                     command.c_str());
+        return 3;
+      }
       return 0;
     } catch (const rvd::ConfigError& e) {
       std::fprintf(stderr, "rvdsim: %s\n", e.what());

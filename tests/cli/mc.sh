@@ -7,7 +7,7 @@ rvdsim=$1
 campaign=$2
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-short=(--set sim.duration_s=100 --quiet)
+short=(--set sim.duration_s=100 --quiet --no-plot)
 timeout 120 "$rvdsim" mc "$campaign" --runs 3 --jobs 2 -o "$dir/all" "${short[@]}" >"$dir/out1"
 grep -q "3 runs flown, 0 already finished" "$dir/out1"
 timeout 120 "$rvdsim" mc "$campaign" --runs 3 --run 1 -o "$dir/one" "${short[@]}" >/dev/null
@@ -16,7 +16,11 @@ for f in dispersions.json scenario.yaml; do
 done
 diff <(grep -v wall_time_s "$dir/all/runs/000001/summary.json") \
      <(grep -v wall_time_s "$dir/one/runs/000001/summary.json")
-timeout 120 "$rvdsim" mc "$campaign" --runs 3 --jobs 2 -o "$dir/all" "${short[@]}" >"$dir/out2"
+# The last one with the plots.
+timeout 120 "$rvdsim" mc "$campaign" --runs 3 --jobs 2 -o "$dir/all" --set sim.duration_s=100 \
+  --quiet >"$dir/out2"
+test -s "$dir/all/propellant.png"
+test -s "$dir/all/contact.png"
 grep -q "0 runs flown, 3 already finished" "$dir/out2"
 test -s "$dir/all/campaign.json"
 test -s "$dir/all/report.md"
