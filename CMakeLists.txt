@@ -48,6 +48,12 @@ target_link_libraries(rvd_gnc PUBLIC rvd_link rvd_common PRIVATE ${SLICOT_LIBRAR
 
 rvdsim_library(mission)
 target_link_libraries(rvd_mission PUBLIC rvd_sim rvd_gnc nlohmann_json::nlohmann_json)
+# Monte Carlo over MPI ranks when Open MPI is there (docs/montecarlo.md).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(rvd_mission PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(rvd_mission PRIVATE RVDSIM_HAVE_MPI=1)
+endif()
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/rvdsim/*.cpp)
 add_executable(rvdsim ${app_sources})

@@ -62,6 +62,12 @@ add_test(NAME cli.mc_tiny_campaign
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mc.sh $<TARGET_FILE:rvdsim> ${campaign})
 set_tests_properties(cli.mc_bad_campaign cli.mc_bad_range cli.mc_bad_run cli.mc_tiny_campaign
   PROPERTIES TIMEOUT 300)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli.mc_mpi
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mc_mpi.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:rvdsim>
+            ${campaign})
+  set_tests_properties(cli.mc_mpi PROPERTIES TIMEOUT 300)
+endif()
 
 # The flight software over TCP (docs/link.md): the same run folder in process,
 # over --link tcp and as two processes; link errors end both programs

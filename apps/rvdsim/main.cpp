@@ -182,7 +182,10 @@ int main(int argc, char** argv) {
         o.first = std::min<std::int64_t>(a, campaign.runs);
         o.last = std::min<std::int64_t>(b, campaign.runs);
       }
-      const rvd::CampaignOutcome out = rvd::run_campaign(campaign, o);
+      // Under mpirun the runs are spread over the ranks; rank 0 reports.
+      const rvd::CampaignOutcome out = rvd::launched_by_mpi() ? rvd::run_campaign_mpi(campaign, o)
+                                                              : rvd::run_campaign(campaign, o);
+      if (!out.primary) return 0;
       std::printf(
           "rvdsim mc: %lld runs flown, %lld already finished, %lld not docked; "
           "%.1f s wall, %.2f s per run on %d job(s)\n",

@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
+#ifdef RVDSIM_HAVE_MPI
+#include <mpi.h>
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -10,9 +13,11 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -635,15 +640,19 @@ class Progress {
 
 }  // namespace
 
-CampaignOutcome run_campaign(const Campaign& c, const CampaignOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
-  const fs::path runs_dir = fs::path(o.output_dir) / "runs";
-  fs::create_directories(runs_dir);
-  CampaignOutcome out;
+namespace {
+
+struct Plan {
   std::vector<std::int64_t> todo;
+  std::int64_t skipped = 0;
+};
+
+// The runs of the range still to fly; a finished run of the folder must be
+// a run of this campaign.
+Plan plan_runs(const Campaign& c, const CampaignOptions& o, const fs::path& runs_dir) {
+  Plan p;
   for (std::int64_t i = o.first; i < o.last; ++i) {
     if (!o.force && run_finished(runs_dir, i)) {
-      // A finished run of this folder must be a run of this campaign.
       const fs::path file = runs_dir / run_folder_name(i) / "dispersions.json";
       std::ifstream in(file, std::ios::binary);
       std::ostringstream text;
@@ -653,38 +662,50 @@ CampaignOutcome run_campaign(const Campaign& c, const CampaignOptions& o) {
                           ": this run was made by another campaign, seed or --set options; "
                           "give another output folder (-o) or remove it");
       }
-      ++out.skipped;
+      ++p.skipped;
     } else {
-      todo.push_back(i);
+      p.todo.push_back(i);
     }
   }
-  Progress progress(o.progress, static_cast<std::int64_t>(todo.size()), out.skipped);
-  std::atomic<std::size_t> next{0};
+  return p;
+}
+
+struct Flown {
+  std::int64_t ran = 0;
+  double wall_sum_s = 0.0;
+};
+
+// Flies the runs `next` hands out (nullopt: no more) on `jobs` threads;
+// `done` is told each run's outcome. The first exception stops every thread
+// after its current run and is rethrown.
+Flown fly(const Campaign& c, const fs::path& runs_dir, int jobs,
+          const std::function<std::optional<std::int64_t>()>& next,
+          const std::function<void(bool docked)>& done) {
   std::atomic<bool> stop{false};
-  std::mutex error_mutex;
+  std::mutex mutex;
   std::exception_ptr error;
-  std::atomic<double> wall_sum{0.0};
+  Flown flown;
   auto worker = [&] {
-    for (;;) {
-      if (stop) return;
-      const std::size_t k = next.fetch_add(1);
-      if (k >= todo.size()) return;
+    while (!stop) {
       try {
-        const RunFiles f = execute_run(c, todo[k]);
-        store_run(runs_dir, todo[k], f);
-        double w = wall_sum.load();
-        while (!wall_sum.compare_exchange_weak(w, w + f.wall_time_s)) {
+        const std::optional<std::int64_t> i = next();
+        if (!i) return;
+        const RunFiles f = execute_run(c, *i);
+        store_run(runs_dir, *i, f);
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          ++flown.ran;
+          flown.wall_sum_s += f.wall_time_s;
         }
-        progress.done(!f.docked);
+        done(f.docked);
       } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
+        std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();
         stop = true;
         return;
       }
     }
   };
-  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(todo.size())));
   if (jobs <= 1) {
     worker();
   } else {
@@ -693,13 +714,170 @@ CampaignOutcome run_campaign(const Campaign& c, const CampaignOptions& o) {
     for (auto& t : threads) t.join();
   }
   if (error) std::rethrow_exception(error);
-  out.ran = static_cast<std::int64_t>(todo.size());
-  out.failed = progress.failed();
+  return flown;
+}
+
+}  // namespace
+
+CampaignOutcome run_campaign(const Campaign& c, const CampaignOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path runs_dir = fs::path(o.output_dir) / "runs";
+  fs::create_directories(runs_dir);
+  const Plan plan = plan_runs(c, o, runs_dir);
+  Progress progress(o.progress, static_cast<std::int64_t>(plan.todo.size()), plan.skipped);
+  std::atomic<std::size_t> k{0};
+  const Flown flown = fly(
+      c, runs_dir, std::max(1, std::min<int>(o.jobs, static_cast<int>(plan.todo.size()))),
+      [&]() -> std::optional<std::int64_t> {
+        const std::size_t i = k.fetch_add(1);
+        if (i >= plan.todo.size()) return std::nullopt;
+        return plan.todo[i];
+      },
+      [&](bool docked) { progress.done(!docked); });
   write_campaign_aggregate(c, o.output_dir);
+  CampaignOutcome out;
+  out.ran = flown.ran;
+  out.skipped = plan.skipped;
+  out.failed = progress.failed();
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.mean_run_wall_time_s = out.ran > 0 ? wall_sum.load() / static_cast<double>(out.ran) : 0.0;
+  out.mean_run_wall_time_s = out.ran > 0 ? flown.wall_sum_s / static_cast<double>(out.ran) : 0.0;
   return out;
 }
+
+bool launched_by_mpi() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr ||
+         std::getenv("PMIX_RANK") != nullptr;
+}
+
+#ifdef RVDSIM_HAVE_MPI
+namespace {
+
+// Waits for a request without MPI's busy polling, which would take a core
+// from the runs.
+void wait_quietly(MPI_Request& request) {
+  int flag = 0;
+  for (;;) {
+    MPI_Test(&request, &flag, MPI_STATUS_IGNORE);
+    if (flag) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+// On the other ranks: what the thread's previous run gave, sent with its
+// next request (0 none, 1 docked, 2 not docked) for rank 0's progress line.
+thread_local std::int64_t previous_outcome = 0;
+
+CampaignOutcome run_campaign_ranks(const Campaign& c, const CampaignOptions& o, int rank,
+                                   int size) {
+  constexpr int kRequest = 1, kReply = 2;
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path runs_dir = fs::path(o.output_dir) / "runs";
+  CampaignOutcome out;
+  const int jobs = std::max(1, o.jobs);
+  if (rank == 0) {
+    fs::create_directories(runs_dir);
+    const Plan plan = plan_runs(c, o, runs_dir);
+    Progress progress(o.progress, static_cast<std::int64_t>(plan.todo.size()), plan.skipped);
+    std::mutex mutex;
+    std::size_t k = 0;
+    auto take = [&]() -> std::optional<std::int64_t> {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (k >= plan.todo.size()) return std::nullopt;
+      return plan.todo[k++];
+    };
+    Flown local;
+    std::exception_ptr error;
+    std::thread flying([&] {
+      try {
+        local = fly(c, runs_dir, jobs, take, [&](bool docked) { progress.done(!docked); });
+      } catch (...) {
+        error = std::current_exception();
+      }
+    });
+    // Dynamic assignment: every thread of every other rank asks rank 0 for
+    // its next run; rank 0 serves until each of them has been told "none".
+    std::int64_t remote_threads = static_cast<std::int64_t>(size - 1) * jobs;
+    while (remote_threads > 0) {
+      std::int64_t message = 0;
+      MPI_Status status;
+      MPI_Request request;
+      MPI_Irecv(&message, 1, MPI_INT64_T, MPI_ANY_SOURCE, kRequest, MPI_COMM_WORLD, &request);
+      int flag = 0;
+      for (;;) {
+        MPI_Test(&request, &flag, &status);
+        if (flag) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      if (message != 0) progress.done(message == 2);
+      const std::optional<std::int64_t> i = take();
+      const std::int64_t reply = i ? *i : -1;
+      if (!i) --remote_threads;
+      MPI_Send(&reply, 1, MPI_INT64_T, status.MPI_SOURCE, kReply, MPI_COMM_WORLD);
+    }
+    flying.join();
+    if (error) std::rethrow_exception(error);
+    MPI_Request barrier;
+    MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
+    wait_quietly(barrier);
+    write_campaign_aggregate(c, o.output_dir);
+    out.ran = static_cast<std::int64_t>(plan.todo.size());
+    out.skipped = plan.skipped;
+    out.failed = progress.failed();
+    out.mean_run_wall_time_s =
+        local.ran > 0 ? local.wall_sum_s / static_cast<double>(local.ran) : 0.0;
+  } else {
+    std::mutex mpi;  // MPI_THREAD_SERIALIZED: one call at a time
+    auto ask = [&]() -> std::optional<std::int64_t> {
+      std::lock_guard<std::mutex> lock(mpi);
+      std::int64_t message = previous_outcome, reply = -1;
+      previous_outcome = 0;
+      MPI_Send(&message, 1, MPI_INT64_T, 0, kRequest, MPI_COMM_WORLD);
+      MPI_Request request;
+      MPI_Irecv(&reply, 1, MPI_INT64_T, 0, kReply, MPI_COMM_WORLD, &request);
+      wait_quietly(request);
+      if (reply < 0) return std::nullopt;
+      return reply;
+    };
+    fly(c, runs_dir, jobs, ask, [](bool docked) { previous_outcome = docked ? 1 : 2; });
+    MPI_Request barrier;
+    MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
+    wait_quietly(barrier);
+    out.primary = false;
+  }
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace
+
+CampaignOutcome run_campaign_mpi(const Campaign& c, const CampaignOptions& o) {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  try {
+    if (provided < MPI_THREAD_SERIALIZED) {
+      throw RuntimeError("the MPI library does not offer MPI_THREAD_SERIALIZED");
+    }
+    CampaignOutcome out = size == 1 ? run_campaign(c, o) : run_campaign_ranks(c, o, rank, size);
+    MPI_Finalize();
+    return out;
+  } catch (const std::exception& e) {
+    // The other ranks would wait for this one for ever: stop them all.
+    std::fprintf(stderr, "rvdsim: %s%s (MPI rank %d)\n",
+                 dynamic_cast<const ConfigError*>(&e) ? "" : "error: ", e.what(), rank);
+    MPI_Abort(MPI_COMM_WORLD, dynamic_cast<const ConfigError*>(&e) ? 2 : 1);
+  }
+  return {};
+}
+#else
+CampaignOutcome run_campaign_mpi(const Campaign&, const CampaignOptions&) {
+  throw RuntimeError(
+      "started by mpirun, but this rvdsim was built without MPI "
+      "(install libopenmpi-dev and rebuild)");
+}
+#endif
 
 // ---------------------------------------------------------------- aggregate
 
