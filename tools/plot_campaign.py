@@ -3,7 +3,10 @@
 
 Usage: plot_campaign.py CAMPAIGN_DIR
 
-Reads campaign.json (numpy and matplotlib from Debian, nothing else).
+Reads campaign.json and runs/*/trajectory.csv (numpy and matplotlib from
+Debian, nothing else). trajectory.png: the bundle of true relative
+trajectories, V-bar/R-bar and V-bar/H-bar, whole mission and final approach
+(thesis Figs. 4.28-4.29).
 propellant.png: the propellant of every run as a histogram, docked and not
 docked stacked (thesis Fig. 4.34). contact.png: the contact conditions of
 every run against the docking envelope: lateral misalignment against lateral
@@ -83,6 +86,54 @@ def main(folder):
     fig.suptitle("%s; contact conditions of %d runs" % (title, len(touched)))
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "contact.png"), dpi=110)
+    plt.close(fig)
+
+    trajectories(folder, runs, title)
+
+
+def read_trajectory(path):
+    try:
+        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError):
+        return None
+    return data if data.size else None
+
+
+def trajectories(folder, runs, title):
+    """trajectory.png: every run's V-bar/R-bar and V-bar/H-bar path (thesis
+    Figs. 4.28-4.29) and the final approach, from runs/*/trajectory.csv."""
+    tracks = []
+    for r in runs:
+        t = read_trajectory(os.path.join(folder, "runs", "%06d" % r["run"], "trajectory.csv"))
+        if t is not None:
+            tracks.append((r, t))
+    if not tracks:
+        return
+    fig, axes = plt.subplots(2, 2, figsize=(13, 9))
+    for r, t in tracks:
+        colour = "tab:blue" if r["docked"] else "tab:red"
+        x, y, z = t[:, 1], t[:, 2], t[:, 3]
+        axes[0][0].plot(x / 1000, z / 1000, color=colour, lw=0.6, alpha=0.5)
+        axes[0][1].plot(x / 1000, y, color=colour, lw=0.6, alpha=0.5)
+        near = np.abs(x) < 600
+        axes[1][0].plot(x[near], z[near], color=colour, lw=0.6, alpha=0.5)
+        axes[1][1].plot(x[near], y[near], color=colour, lw=0.6, alpha=0.5)
+    labels = [("V-bar [km]", "R-bar [km] (towards Earth, down)"),
+              ("V-bar [km]", "H-bar [m]"),
+              ("V-bar [m]", "R-bar [m]"),
+              ("V-bar [m]", "H-bar [m]")]
+    names = ["whole mission", "whole mission", "final approach (last 600 m)",
+             "final approach (last 600 m)"]
+    for ax, (xl, yl), name in zip([a for row in axes for a in row], labels, names):
+        ax.set_xlabel(xl)
+        ax.set_ylabel(yl)
+        ax.set_title(name)
+        ax.grid(True, alpha=0.3)
+    axes[0][0].invert_yaxis()
+    axes[1][0].invert_yaxis()
+    fig.suptitle("%s; true relative trajectories (blue docked, red not)" % title)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "trajectory.png"), dpi=110)
     plt.close(fig)
 
 

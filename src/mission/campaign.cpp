@@ -528,7 +528,26 @@ std::string failed_summary(const Campaign& c, const RunDraw& draw, const std::st
   return j.dump(2) + "\n";
 }
 
+// trajectory.csv of a run folder: the true relative trajectory every 10 s,
+// nine significant digits (0.1 mm at 30 km), for the bundle plots.
+constexpr double kTrajectoryPeriodS = 10.0;
+
+std::string trajectory_csv(const RunResult& r) {
+  std::string out =
+      "time_s,r_CT_H_x_m,r_CT_H_y_m,r_CT_H_z_m,v_CT_H_x_mps,v_CT_H_y_mps,v_CT_H_z_mps,"
+      "propellant_kg\n";
+  char buf[256];
+  for (const auto& p : r.trajectory) {
+    std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", p.time_s,
+                  p.r_CT_H_m.x(), p.r_CT_H_m.y(), p.r_CT_H_m.z(), p.v_CT_H_mps.x(),
+                  p.v_CT_H_mps.y(), p.v_CT_H_mps.z(), p.propellant_kg);
+    out += buf;
+  }
+  return out;
+}
+
 struct RunFiles {
+  std::string trajectory;
   std::string summary;
   std::string dispersions;
   std::string scenario_yaml;
@@ -543,8 +562,11 @@ RunFiles execute_run(const Campaign& c, std::int64_t index) {
   try {
     const Scenario s = dispersed_scenario(c, draw);
     f.scenario_yaml = s.resolved_yaml + "\n";
-    const RunResult r = run_mission(s, RunOptions{});
+    RunOptions options;
+    options.trajectory_period_s = kTrajectoryPeriodS;
+    const RunResult r = run_mission(s, options);
     f.summary = summary_json(s, r);
+    f.trajectory = trajectory_csv(r);
     f.docked = r.docked;
     f.wall_time_s = r.wall_time_s;
   } catch (const ConfigError& e) {
@@ -570,6 +592,7 @@ void store_run(const fs::path& runs_dir, std::int64_t index, const RunFiles& f) 
   fs::create_directories(tmp);
   write_text(tmp / "dispersions.json", f.dispersions);
   if (!f.scenario_yaml.empty()) write_text(tmp / "scenario.yaml", f.scenario_yaml);
+  if (!f.trajectory.empty()) write_text(tmp / "trajectory.csv", f.trajectory);
   write_text(tmp / "summary.json", f.summary);
   const fs::path final_dir = runs_dir / name;
   std::error_code ec;

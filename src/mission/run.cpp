@@ -162,6 +162,13 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
   const double dt = s.world.step_s;
   const Ticks end_tick = static_cast<Ticks>(std::llround(s.run.duration_s / dt));
   const Ticks log_every = static_cast<Ticks>(std::llround(1.0 / (s.run.log_rate_hz * dt)));
+  const Ticks trajectory_every =
+      options.trajectory_period_s > 0.0
+          ? std::max<Ticks>(1, static_cast<Ticks>(std::llround(options.trajectory_period_s / dt)))
+          : 0;
+  auto record_sample = [&](const TruthState& t) {
+    result.trajectory.push_back({t.time_s, t.r_CT_H, t.v_CT_H, s.world.chaser.mass_kg - t.mass_kg});
+  };
   Phase phase = Phase::kFreeDrift;
   PhaseRecord current{phase_name(phase)};
   double phase_start_mass = s.world.chaser.mass_kg;
@@ -318,6 +325,7 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
       log_row(truth_k, effort_k);
       log_sensor_row(frame);
     }
+    if (trajectory_every > 0 && k % trajectory_every == 0) record_sample(truth_k);
 
     // Delta-V: propellant-equivalent (each thruster's |F_i| / m, what the
     // ideal plan of thesis §3.1.1 counts axis by axis) and net (|sum F| / m).
@@ -345,6 +353,7 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
   result.nav_at_s3.finish();
   result.nav_at_contact.finish();
   if (write) log_row(t_end, world.effort());
+  if (trajectory_every > 0) record_sample(t_end);
   log_event(t_end.time_s, "end: " + result.end_reason);
   gnc.finish(t_end.tick);
   abort_on_unwind.disarm();

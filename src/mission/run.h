@@ -66,6 +66,15 @@ struct RunResult {
   // Waypoints as flown: S0 the start, S1 where the raise began (it is
   // recomputed in flight), S2 and S3 from the plan, S4 the target port.
   std::vector<std::pair<std::string, Vec3>> waypoints_H_m;
+  // The true relative trajectory every RunOptions::trajectory_period_s (and
+  // at the end), for Monte Carlo bundle plots; empty when not asked for.
+  struct TrajectorySample {
+    double time_s = 0.0;
+    Vec3 r_CT_H_m = Vec3::Zero();
+    Vec3 v_CT_H_mps = Vec3::Zero();
+    double propellant_kg = 0.0;
+  };
+  std::vector<TrajectorySample> trajectory;
 };
 
 struct RunOptions {
@@ -74,6 +83,8 @@ struct RunOptions {
   // delay allows it (the same bytes, faster; docs/link.md). false: strict
   // lockstep, for comparison.
   bool pipeline = true;
+  // > 0: record RunResult::trajectory at this period (a whole number of steps).
+  double trajectory_period_s = 0.0;
 };
 
 class GncEndpoint;

@@ -11,7 +11,7 @@ short=(--set sim.duration_s=100 --quiet --no-plot)
 timeout 120 "$rvdsim" mc "$campaign" --runs 3 --jobs 2 -o "$dir/all" "${short[@]}" >"$dir/out1"
 grep -q "3 runs flown, 0 already finished" "$dir/out1"
 timeout 120 "$rvdsim" mc "$campaign" --runs 3 --run 1 -o "$dir/one" "${short[@]}" >/dev/null
-for f in dispersions.json scenario.yaml; do
+for f in dispersions.json scenario.yaml trajectory.csv; do
   cmp "$dir/all/runs/000001/$f" "$dir/one/runs/000001/$f"
 done
 diff <(grep -v wall_time_s "$dir/all/runs/000001/summary.json") \

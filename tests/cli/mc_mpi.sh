@@ -20,6 +20,7 @@ for r in "$dir"/local/runs/*; do
   n=$(basename "$r")
   cmp "$r/dispersions.json" "$dir/mpi/runs/$n/dispersions.json"
   cmp "$r/scenario.yaml" "$dir/mpi/runs/$n/scenario.yaml"
+  cmp "$r/trajectory.csv" "$dir/mpi/runs/$n/trajectory.csv"
   diff <(grep -v wall_time_s "$r/summary.json") <(grep -v wall_time_s "$dir/mpi/runs/$n/summary.json")
 done
 echo "ok: mpirun -np 2 gives the local campaign"

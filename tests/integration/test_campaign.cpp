@@ -3,6 +3,7 @@
 // (200 s runs): a run re-run alone, resume, one thread against two.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -415,6 +416,7 @@ TEST_F(TinyCampaign, OneThreadAndTwoGiveTheSameFilesAndARunAloneReproducesItsFol
               without_wall_time(read(r2 / "summary.json")));
     EXPECT_EQ(read(r1 / "dispersions.json"), read(r2 / "dispersions.json"));
     EXPECT_EQ(read(r1 / "scenario.yaml"), read(r2 / "scenario.yaml"));
+    EXPECT_EQ(read(r1 / "trajectory.csv"), read(r2 / "trajectory.csv"));
   }
   // Run 2 alone, as `rvdsim mc --run 2` does.
   const CampaignOutcome c = run(alone, 1, 2, 3, true);
@@ -424,6 +426,10 @@ TEST_F(TinyCampaign, OneThreadAndTwoGiveTheSameFilesAndARunAloneReproducesItsFol
             without_wall_time(read(r3 / "summary.json")));
   EXPECT_EQ(read(r1 / "dispersions.json"), read(r3 / "dispersions.json"));
   EXPECT_EQ(read(r1 / "scenario.yaml"), read(r3 / "scenario.yaml"));
+  EXPECT_EQ(read(r1 / "trajectory.csv"), read(r3 / "trajectory.csv"));
+  // 0 to 190 s every 10 s, and the end at 200 s: a header and 21 rows.
+  const std::string t = read(r1 / "trajectory.csv");
+  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 22);
   // The runs differ from each other.
   EXPECT_NE(read(one / "runs" / run_folder_name(0) / "dispersions.json"),
             read(one / "runs" / run_folder_name(1) / "dispersions.json"));
