@@ -54,6 +54,13 @@ if(MPI_CXX_FOUND)
   target_link_libraries(rvd_mission PUBLIC MPI::MPI_CXX)
   target_compile_definitions(rvd_mission PRIVATE RVDSIM_HAVE_MPI=1)
 endif()
+# campaign.h5, the trajectories of a campaign in one file, when libhdf5 is there.
+find_package(HDF5 COMPONENTS C QUIET)
+if(HDF5_FOUND)
+  target_include_directories(rvd_mission PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(rvd_mission PRIVATE ${HDF5_C_LIBRARIES})
+  target_compile_definitions(rvd_mission PRIVATE RVDSIM_HAVE_HDF5=1 ${HDF5_DEFINITIONS})
+endif()
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/rvdsim/*.cpp)
 add_executable(rvdsim ${app_sources})

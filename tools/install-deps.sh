@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libslicot-dev liblapack-dev libblas-dev
   liberfa-dev libgeographiclib-dev
-  openmpi-bin libopenmpi-dev
+  openmpi-bin libopenmpi-dev libhdf5-dev python3-h5py
   clang libclang-rt-14-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib

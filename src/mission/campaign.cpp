@@ -5,6 +5,9 @@
 #ifdef RVDSIM_HAVE_MPI
 #include <mpi.h>
 #endif
+#ifdef RVDSIM_HAVE_HDF5
+#include <hdf5.h>
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -972,6 +975,128 @@ std::string fmt(const nlohmann::ordered_json& j, const char* key, const char* fo
 
 }  // namespace
 
+namespace {
+
+#ifdef RVDSIM_HAVE_HDF5
+// Every object without its creation time, so the same runs give the same bytes.
+class H5Writer {
+ public:
+  explicit H5Writer(const std::string& file) {
+    fcpl_ = H5Pcreate(H5P_FILE_CREATE);
+    gcpl_ = H5Pcreate(H5P_GROUP_CREATE);
+    dcpl_ = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_obj_track_times(fcpl_, 0);
+    H5Pset_obj_track_times(gcpl_, 0);
+    H5Pset_obj_track_times(dcpl_, 0);
+    file_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, fcpl_, H5P_DEFAULT);
+    if (file_ < 0) throw RuntimeError("cannot create " + file);
+  }
+  ~H5Writer() {
+    if (file_ >= 0) H5Fclose(file_);
+    H5Pclose(dcpl_);
+    H5Pclose(gcpl_);
+    H5Pclose(fcpl_);
+  }
+  hid_t group(hid_t parent, const std::string& name) {
+    const hid_t g = H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, gcpl_, H5P_DEFAULT);
+    if (g < 0) throw RuntimeError("HDF5: cannot create group " + name);
+    return g;
+  }
+  void data(hid_t parent, const std::string& name, hid_t type, const void* values,
+            std::initializer_list<hsize_t> shape) {
+    const std::vector<hsize_t> dims(shape);
+    const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+    const hid_t d = H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, dcpl_, H5P_DEFAULT);
+    if (d < 0) throw RuntimeError("HDF5: cannot create dataset " + name);
+    if (dims[0] > 0) H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
+    H5Dclose(d);
+    H5Sclose(space);
+  }
+  void text(hid_t parent, const std::string& name, const std::string& value) {
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, value.size() + 1);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(parent, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, type, value.c_str());
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(type);
+  }
+  void number(hid_t parent, const std::string& name, std::int64_t value) {
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a =
+        H5Acreate2(parent, name.c_str(), H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_INT64, &value);
+    H5Aclose(a);
+    H5Sclose(space);
+  }
+  hid_t file() const { return file_; }
+
+ private:
+  hid_t fcpl_, gcpl_, dcpl_, file_ = -1;
+};
+
+// campaign.h5 (layout in docs/montecarlo.md) from the finished runs.
+void write_hdf5(const Campaign& c, const fs::path& output_dir, const nlohmann::ordered_json& runs) {
+  const fs::path final_file = output_dir / "campaign.h5";
+  const fs::path tmp = final_file.string() + ".tmp." + std::to_string(::getpid());
+  {
+    H5Writer h(tmp.string());
+    h.text(h.file(), "campaign", c.name);
+    h.text(h.file(), "scenario", c.scenario_file);
+    h.number(h.file(), "campaign_seed", static_cast<std::int64_t>(c.seed));
+    h.number(h.file(), "runs_planned", c.runs);
+    std::vector<std::int64_t> index;
+    std::vector<std::uint64_t> seed;
+    std::vector<std::int8_t> docked;
+    std::vector<double> propellant;
+    for (const auto& r : runs) {
+      index.push_back(r["run"].get<std::int64_t>());
+      seed.push_back(r["seed"].get<std::uint64_t>());
+      docked.push_back(r["docked"].get<bool>() ? 1 : 0);
+      propellant.push_back(r.contains("propellant_kg") ? r["propellant_kg"].get<double>() : NAN);
+    }
+    const hsize_t n = index.size();
+    const hid_t g = h.group(h.file(), "runs");
+    h.data(g, "run", H5T_NATIVE_INT64, index.data(), {n});
+    h.data(g, "seed", H5T_NATIVE_UINT64, seed.data(), {n});
+    h.data(g, "docked", H5T_NATIVE_INT8, docked.data(), {n});
+    h.data(g, "propellant_kg", H5T_NATIVE_DOUBLE, propellant.data(), {n});
+    H5Gclose(g);
+    const hid_t t = h.group(h.file(), "trajectories");
+    for (std::int64_t i : index) {
+      std::ifstream in(output_dir / "runs" / run_folder_name(i) / "trajectory.csv");
+      if (!in) continue;
+      std::string line;
+      std::getline(in, line);  // header
+      std::vector<double> time, r, v, p;
+      while (std::getline(in, line)) {
+        double x[8];
+        if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &x[0], &x[1], &x[2], &x[3],
+                        &x[4], &x[5], &x[6], &x[7]) != 8) {
+          throw RuntimeError("runs/" + run_folder_name(i) + "/trajectory.csv: bad line");
+        }
+        time.push_back(x[0]);
+        r.insert(r.end(), {x[1], x[2], x[3]});
+        v.insert(v.end(), {x[4], x[5], x[6]});
+        p.push_back(x[7]);
+      }
+      const hsize_t m = time.size();
+      const hid_t run = h.group(t, run_folder_name(i));
+      h.data(run, "time_s", H5T_NATIVE_DOUBLE, time.data(), {m});
+      h.data(run, "r_CT_H_m", H5T_NATIVE_DOUBLE, r.data(), {m, 3});
+      h.data(run, "v_CT_H_mps", H5T_NATIVE_DOUBLE, v.data(), {m, 3});
+      h.data(run, "propellant_kg", H5T_NATIVE_DOUBLE, p.data(), {m});
+      H5Gclose(run);
+    }
+    H5Gclose(t);
+  }
+  fs::rename(tmp, final_file);
+}
+#endif
+
+}  // namespace
+
 std::string write_campaign_aggregate(const Campaign& c, const std::string& output_dir) {
   const fs::path runs_dir = fs::path(output_dir) / "runs";
   std::int64_t finished = 0, docked = 0;
@@ -1044,6 +1169,9 @@ std::string write_campaign_aggregate(const Campaign& c, const std::string& outpu
   const std::string text = a.dump(2) + "\n";
   fs::create_directories(output_dir);
   write_atomically(fs::path(output_dir) / "campaign.json", text);
+#ifdef RVDSIM_HAVE_HDF5
+  write_hdf5(c, fs::path(output_dir), runs);
+#endif
 
   // report.md: the same numbers for people.
   std::ostringstream md;

@@ -24,4 +24,16 @@ test -s "$dir/all/contact.png"
 grep -q "0 runs flown, 3 already finished" "$dir/out2"
 test -s "$dir/all/campaign.json"
 test -s "$dir/all/report.md"
+# campaign.h5 (built with libhdf5) reads with h5py: 3 runs, 11 samples of 100 s each.
+if [ -e "$dir/all/campaign.h5" ] && /usr/bin/python3 -c 'import h5py' 2>/dev/null; then
+  /usr/bin/python3 - "$dir/all/campaign.h5" <<'PY'
+import sys
+import h5py
+with h5py.File(sys.argv[1], "r") as f:
+    assert list(f["runs/run"][:]) == [0, 1, 2]
+    assert f["trajectories/000002/r_CT_H_m"].shape == (11, 3)
+    assert f["trajectories/000002/time_s"][-1] == 100.0
+    assert f.attrs["runs_planned"] == 3
+PY
+fi
 echo "ok: mc runs, re-run alone, resume"

@@ -16,6 +16,7 @@ grep -q "5 runs flown" "$dir/out"
 test "$(grep -c "runs flown" "$dir/out")" -eq 1   # rank 0 reports, alone
 cmp "$dir/local/campaign.json" "$dir/mpi/campaign.json"
 cmp "$dir/local/report.md" "$dir/mpi/report.md"
+if [ -e "$dir/local/campaign.h5" ]; then cmp "$dir/local/campaign.h5" "$dir/mpi/campaign.h5"; fi
 for r in "$dir"/local/runs/*; do
   n=$(basename "$r")
   cmp "$r/dispersions.json" "$dir/mpi/runs/$n/dispersions.json"

@@ -410,6 +410,10 @@ TEST_F(TinyCampaign, OneThreadAndTwoGiveTheSameFilesAndARunAloneReproducesItsFol
   EXPECT_EQ(b.ran, 4);
   EXPECT_EQ(read(one / "campaign.json"), read(two / "campaign.json"));
   EXPECT_EQ(read(one / "report.md"), read(two / "report.md"));
+  EXPECT_EQ(fs::exists(one / "campaign.h5"), fs::exists(two / "campaign.h5"));
+  if (fs::exists(one / "campaign.h5")) {  // built with libhdf5
+    EXPECT_EQ(read(one / "campaign.h5"), read(two / "campaign.h5"));
+  }
   for (int i = 0; i < 4; ++i) {
     const fs::path r1 = one / "runs" / run_folder_name(i), r2 = two / "runs" / run_folder_name(i);
     EXPECT_EQ(without_wall_time(read(r1 / "summary.json")),
