@@ -170,6 +170,13 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
   Phase phase = 0;
   PhaseRecord current;
   current.name = phase_name(phase);
+  const Ticks trajectory_every =
+      options.trajectory_period_s > 0.0
+          ? std::max<Ticks>(1, static_cast<Ticks>(std::llround(options.trajectory_period_s / dt)))
+          : 0;
+  auto record_sample = [&](const TruthState& t) {
+    result.trajectory.push_back({t.time_s, t.r_CT_H, t.v_CT_H, s.world.chaser.mass_kg - t.mass_kg});
+  };
   double phase_start_mass = s.world.chaser.mass_kg;
   log_event(0.0, std::string("start: phase ") + phase_name(phase));
 
@@ -329,6 +336,7 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
       log_row(truth_k, effort_k);
       log_sensor_row(frame);
     }
+    if (trajectory_every > 0 && k % trajectory_every == 0) record_sample(truth_k);
 
     // Delta-V: propellant-equivalent (each thruster's |F_i| / m, what the
     // ideal plan of thesis §3.1.1 counts axis by axis) and net (|sum F| / m).
@@ -356,6 +364,7 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
   result.nav_at_s3.finish();
   result.nav_at_contact.finish();
   if (write) log_row(t_end, world.effort());
+  if (trajectory_every > 0) record_sample(t_end);
   log_event(t_end.time_s, "end: " + result.end_reason);
   gnc.finish(t_end.tick);
   abort_on_unwind.disarm();
