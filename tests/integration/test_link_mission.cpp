@@ -30,6 +30,10 @@ const std::string kNominal = std::string(RVDSIM_SOURCE_DIR) + "/config/nominal.y
 
 // Short waits for the faults under test; the happy paths use the defaults.
 const LinkOptions kShortLink{Millis(300), Millis(3000)};
+// The fault tests that expect an error other than a time-out wait longer
+// for each message, so that a loaded machine does not turn their error into
+// a time-out.
+const LinkOptions kFaultLink{Millis(2000), Millis(3000)};
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -199,7 +203,8 @@ struct FakeFlightSoftware {
 };
 
 std::string simulator_error(const std::function<void(FakeFlightSoftware&)>& fake,
-                            std::string* ending = nullptr, bool completes = false) {
+                            std::string* ending = nullptr, bool completes = false,
+                            const LinkOptions& link = kFaultLink) {
   const Scenario s = load_scenario(kNominal, {"sim.duration_s=2"});
   link::TcpServer server(0);
   const auto dir = fresh_dir("fake_fsw");
@@ -214,7 +219,7 @@ std::string simulator_error(const std::function<void(FakeFlightSoftware&)>& fake
   std::string error = "no error";
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    serve_mission(s, {dir.string()}, server, kShortLink);
+    serve_mission(s, {dir.string()}, server, link);
   } catch (const RuntimeError& e) {
     error = e.what();
   }
@@ -319,11 +324,13 @@ TEST(LinkFaults, WrongProtocolVersion) {
 }
 
 TEST(LinkFaults, PeerStopsAnswering) {
-  const std::string e = simulator_error([](FakeFlightSoftware& f) {
-    f.answer_handshake();
-    f.answer_step(f.read_step());
-    f.read_step();  // and says nothing
-  });
+  const std::string e = simulator_error(
+      [](FakeFlightSoftware& f) {
+        f.answer_handshake();
+        f.answer_step(f.read_step());
+        f.read_step();  // and says nothing
+      },
+      nullptr, false, kShortLink);
   EXPECT_EQ(e.rfind("link tcp: timed out after 300 ms waiting for the answer for tick 1 from "
                     "127.0.0.1:",
                     0),
@@ -365,7 +372,8 @@ TEST(LinkFaults, AnswerForTheWrongTick) {
 // connection) and returns the client's error; gnc.csv must be complete.
 std::string flight_software_error(
     const std::function<void(link::TcpConnection&, link::PacketStreamWriter&,
-                             const link::Handshake&)>& fake) {
+                             const link::Handshake&)>& fake,
+    const LinkOptions& link = kFaultLink) {
   const Scenario s = load_scenario(kNominal, {"sim.duration_s=2"});
   link::TcpServer server(0);
   const auto dir = fresh_dir("fake_sim");
@@ -385,7 +393,7 @@ std::string flight_software_error(
   try {
     GncClientOptions o;
     o.port = server.port();
-    o.link = kShortLink;
+    o.link = link;
     o.output_dir = dir.string();
     run_flight_software_client(s, o);
   } catch (const RuntimeError& e) {
@@ -459,11 +467,13 @@ TEST(LinkFaults, FlightSoftwareSeesASequenceGap) {
 }
 
 TEST(LinkFaults, FlightSoftwareTimesOut) {
-  const std::string e = flight_software_error([](auto& c, auto& tx, const link::Handshake& h) {
-    link::write_handshake(tx, h);
-    c.send_all(tx.take(), Millis(2000), "handshake");
-    send_steps(c, tx, h.step_s, 3);  // then silence
-  });
+  const std::string e = flight_software_error(
+      [](auto& c, auto& tx, const link::Handshake& h) {
+        link::write_handshake(tx, h);
+        c.send_all(tx.take(), Millis(2000), "handshake");
+        send_steps(c, tx, h.step_s, 3);  // then silence
+      },
+      kShortLink);
   EXPECT_EQ(
       e.rfind("link tcp: timed out after 300 ms waiting for the next step from 127.0.0.1:", 0), 0u)
       << e;
