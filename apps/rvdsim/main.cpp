@@ -47,26 +47,47 @@ void print_summary(const char* command, const rvd::RunResult& r, const std::stri
   if (!dir.empty()) std::printf("  run folder        %s (summary.json)\n", dir.c_str());
 }
 
-// The plotting tool lives in tools/ of the source tree; RVDSIM_TOOLS_DIR in
-// the environment overrides where to look.
-int make_plots(const std::string& dir) {
+// A plotting tool of tools/ in the source tree (RVDSIM_TOOLS_DIR in the
+// environment overrides where to look), run with /usr/bin/python3 on the
+// arguments. 0 when it ran; otherwise one line on stderr and exit code 3
+// (`what` names the outputs that are complete anyway).
+int run_tool(const char* name, const std::vector<std::string>& args, const char* what) {
   const char* env = std::getenv("RVDSIM_TOOLS_DIR");
-  const std::string tools = env ? env : RVDSIM_DEFAULT_TOOLS_DIR;
-  for (const char* name : {"plot_run.py", "plot_sensors.py", "plot_nav.py"}) {
-    const std::string script = tools + "/" + name;
-    if (!std::filesystem::exists(script)) {
-      std::fprintf(stderr, "rvdsim: plot tool not found at %s (set RVDSIM_TOOLS_DIR)\n",
-                   script.c_str());
-      return 3;
-    }
-    const std::string command = "/usr/bin/python3 '" + script + "' '" + dir + "'";
-    if (std::system(command.c_str()) != 0) {
-      std::fprintf(stderr, "rvdsim: plotting failed (%s); the run folder is complete otherwise\n",
-                   command.c_str());
-      return 3;
-    }
+  const std::string script = std::string(env ? env : RVDSIM_DEFAULT_TOOLS_DIR) + "/" + name;
+  if (!std::filesystem::exists(script)) {
+    std::fprintf(stderr, "rvdsim: plot tool not found at %s (set RVDSIM_TOOLS_DIR)\n",
+                 script.c_str());
+    return 3;
+  }
+  std::string command = "/usr/bin/python3 '" + script + "'";
+  for (const std::string& a : args) command += " '" + a + "'";
+  if (std::system(command.c_str()) != 0) {
+    std::fprintf(stderr, "rvdsim: plotting failed (%s); %s\n", command.c_str(), what);
+    return 3;
   }
   return 0;
+}
+
+int make_plots(const std::string& dir) {
+  for (const char* name : {"plot_run.py", "plot_sensors.py", "plot_nav.py"}) {
+    if (const int rc = run_tool(name, {dir}, "the run folder is complete otherwise")) return rc;
+  }
+  return 0;
+}
+
+// Runs a command's body and maps its errors to the exit codes: 2 for a
+// configuration error, 1 for any other, each as one line on stderr.
+template <class Body>
+int with_exit_codes(Body&& body) {
+  try {
+    return body();
+  } catch (const rvd::ConfigError& e) {
+    std::fprintf(stderr, "rvdsim: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rvdsim: error: %s\n", e.what());
+    return 1;
+  }
 }
 
 rvd::link::Millis millis_of(double seconds) {
@@ -172,7 +193,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (compare->parsed()) {
-    try {
+    return with_exit_codes([&] {
       if (output_dir.empty()) {
         output_dir = "out/compare-" + std::filesystem::path(scenario_file).stem().string();
       }
@@ -204,27 +225,14 @@ int main(int argc, char** argv) {
       rvd::write_comparison(output_dir, entries, errors == "on");
       std::printf("  table             %s/compare.md (.csv, .json)\n", output_dir.c_str());
       if (no_plot) return 0;
-      const char* env = std::getenv("RVDSIM_TOOLS_DIR");
-      const std::string tools = env ? env : RVDSIM_DEFAULT_TOOLS_DIR;
-      std::string command = "/usr/bin/python3 '" + tools + "/plot_compare.py' '" + output_dir + "'";
-      for (const std::string& law : names) command += " '" + law + "'";
-      if (std::system(command.c_str()) != 0) {
-        std::fprintf(stderr, "rvdsim: plotting failed (%s); the tables are complete\n",
-                     command.c_str());
-        return 3;
-      }
-      return 0;
-    } catch (const rvd::ConfigError& e) {
-      std::fprintf(stderr, "rvdsim: %s\n", e.what());
-      return 2;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "rvdsim: error: %s\n", e.what());
-      return 1;
-    }
+      std::vector<std::string> args = {output_dir};
+      args.insert(args.end(), names.begin(), names.end());
+      return run_tool("plot_compare.py", args, "the tables are complete");
+    });
   }
 
   if (mc->parsed()) {
-    try {
+    return with_exit_codes([&] {
       rvd::Campaign campaign = rvd::load_campaign(mc_args.campaign, mc_args.overrides);
       if (mc_args.runs > 0) campaign.runs = mc_args.runs;
       rvd::CampaignOptions o;
@@ -264,23 +272,8 @@ int main(int argc, char** argv) {
           static_cast<long long>(out.failed), out.wall_time_s, out.mean_run_wall_time_s, o.jobs);
       std::printf("  campaign folder   %s (campaign.json, report.md)\n", o.output_dir.c_str());
       if (mc_args.no_plot) return 0;
-      const char* env = std::getenv("RVDSIM_TOOLS_DIR");
-      const std::string script =
-          std::string(env ? env : RVDSIM_DEFAULT_TOOLS_DIR) + "/plot_campaign.py";
-      const std::string command = "/usr/bin/python3 '" + script + "' '" + o.output_dir + "'";
-      if (!std::filesystem::exists(script) || std::system(command.c_str()) != 0) {
-        std::fprintf(stderr, "rvdsim: plotting failed (%s); the campaign folder is complete\n",
-                     command.c_str());
-        return 3;
-      }
-      return 0;
-    } catch (const rvd::ConfigError& e) {
-      std::fprintf(stderr, "rvdsim: %s\n", e.what());
-      return 2;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "rvdsim: error: %s\n", e.what());
-      return 1;
-    }
+      return run_tool("plot_campaign.py", {o.output_dir}, "the campaign folder is complete");
+    });
   }
 
   try {
