@@ -46,16 +46,20 @@ double ThrustAccumulator::mean_psd() const {
   return duration_s > 0.0 ? psd_dt / duration_s : 0.0;
 }
 
-Vec3 RangeBearingSensorModel::sigma(double range_m) const {
+double RangeBearingSensorModel::range_fraction(double range_m) const {
+  // Where the range lies between the end points, clamped: the sigmas are
+  // linear in range between them (thesis §3.3.5).
   const double span = max_range_m - min_range_m;
-  const double f = span > 0.0 ? std::clamp((range_m - min_range_m) / span, 0.0, 1.0) : 0.0;
-  return sigma_at_min_range + f * (sigma_at_max_range - sigma_at_min_range);
+  return span > 0.0 ? std::clamp((range_m - min_range_m) / span, 0.0, 1.0) : 0.0;
+}
+
+Vec3 RangeBearingSensorModel::sigma(double range_m) const {
+  return sigma_at_min_range + range_fraction(range_m) * (sigma_at_max_range - sigma_at_min_range);
 }
 
 Vec3 RangeBearingSensorModel::bias_sigma(double range_m) const {
-  const double span = max_range_m - min_range_m;
-  const double f = span > 0.0 ? std::clamp((range_m - min_range_m) / span, 0.0, 1.0) : 0.0;
-  return bias_sigma_at_min_range + f * (bias_sigma_at_max_range - bias_sigma_at_min_range);
+  return bias_sigma_at_min_range +
+         range_fraction(range_m) * (bias_sigma_at_max_range - bias_sigma_at_min_range);
 }
 
 const char* to_string(RelativeSource s) {

@@ -59,6 +59,7 @@ struct RangeBearingSensorModel {
   double delay_s = 0.0;  // output delay: time of validity = arrival - delay
   Vec3 sigma(double range_m) const;
   Vec3 bias_sigma(double range_m) const;
+  double range_fraction(double range_m) const;  // 0 at min_range_m, 1 at max_range_m
 };
 
 struct StarTrackerSensorModel {
