@@ -27,6 +27,10 @@ campaign:
     - "sensors.camera.position_BG_m=[0, 0, 0]"
     - "sensors.camera.mounting_rotation_deg=[0, 0, 0]"
     - "sensors.imu.position_BG_m=[-1.5, 0.2, 0.3]"
+    - "sensors.star_tracker.mounting_rotation_deg=[0, -90, 0]"
+    # Thruster mounting positions: each thruster off by N(0, 5 mm) per axis,
+    # drawn per run from sim.seed (a stream of its own).
+    - "actuators.rcs.errors.position_bias_sigma_m=0.005"
 
 dispersions:
   orbital:                    # initial state of chaser and target
@@ -60,6 +64,16 @@ dispersions:
       distribution: uniform
       min: -180.0
       max: 180.0
+    - path: orbit.eccentricity               # the target's orbit need not be circular
+      distribution: uniform
+      apply: set
+      min: 0.0
+      max: 0.0005
+    - path: orbit.arg_perigee_deg
+      distribution: uniform
+      apply: set
+      min: 0.0
+      max: 360.0
     - path: target.attitude_oscillation.phase_deg
       distribution: uniform
       apply: set
@@ -72,6 +86,11 @@ dispersions:
       sigma: 30.0
       min: -90.0
       max: 90.0
+    - path: chaser.dry_mass_kg               # 2800 kg nominal: the propellant load varies with both
+      distribution: truncated_normal
+      sigma: 10.0
+      min: -30.0
+      max: 30.0
     - path: chaser.inertia_kgm2              # every element scaled by (1 + x)
       distribution: truncated_normal
       apply: scale
@@ -153,6 +172,9 @@ dispersions:
       sigma: 0.005
       min: -0.015
       max: 0.015
+    - path: sensors.star_tracker.mounting_rotation_deg   # on top of its per-run mounting error
+      distribution: rotation
+      angle_deg: {distribution: uniform, min: 0.0, max: 0.1}
 
   buffers:                    # delay lengths (thesis §4.1 input and output buffers)
     - path: sim.actuator_delay_steps

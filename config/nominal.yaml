@@ -22,14 +22,17 @@ environment:              # each model has its own switch
   eclipse: cylinder       # cylinder (actual Sun direction) | thesis (Eq. 3.49-3.50) | none
 
 orbit:                    # target orbit, circular
-  radius_m: 6871000.0     # 500 km above a 6371 km mean Earth radius
+  radius_m: 6871000.0     # 500 km above a 6371 km mean Earth radius (semi-major axis if eccentric)
   mu_m3_s2: 3.986004418e14
   inclination_deg: 51.6   # not given by the thesis: an ISS-like orbit
   raan_deg: 0.0
   arg_latitude_deg: 0.0
+  eccentricity: 0.0       # > 0: the target starts on an ellipse (nonlinear truth only)
+  arg_perigee_deg: 0.0
 
 chaser:
   mass_kg: 3000.0         # thesis §4.2.3
+  dry_mass_kg: 2800.0     # not given by the thesis: a 200 kg load for the rendezvous
   inertia_kgm2:           # a 4 m x 2 m x 2 m box of 3000 kg, slightly triaxial
     - [2000.0, 0.0, 0.0]
     - [0.0, 4500.0, 0.0]
@@ -69,6 +72,7 @@ actuators:
       magnitude_random_sigma_N: 0.05     # 5 %, drawn at each valve opening
       misalignment_bias_sigma_deg: 0.3   # mounting, per axis of a small rotation
       misalignment_random_sigma_deg: 0.1 # per firing
+      position_bias_sigma_m: 0.0         # mounting position, per axis (dispersed in montecarlo.yaml)
   wheels:                 # one wheel per body axis (axes_B lists the spin axes to change that)
     inertia_kgm2: 0.2
     max_torque_Nm: 0.2

@@ -255,6 +255,10 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
       return std::string("contact: ") + (c.inside_envelope ? "inside" : "OUTSIDE") +
              " the envelope";
     }
+    if (world.propellant_exhausted()) {
+      result.end_reason = "propellant exhausted";
+      return result.end_reason;
+    }
     if (world.truth().r_CT_H.norm() > s.safety.max_range_m) {
       result.end_reason = "safety: range above safety.max_range_m";
       return result.end_reason;

@@ -578,6 +578,15 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   s.name = file;
   read_run(root.child("sim"), s);
   read_orbit(root.child("orbit"), s.world.orbit);
+  {
+    const ConfigNode o = root.child("orbit");
+    s.world.target_eccentricity = o.number("eccentricity", 0.0, Range::between(0.0, 0.1));
+    s.world.target_arg_perigee_rad =
+        o.number("arg_perigee_deg", 0.0, Range::between(-360.0, 360.0)) * kDegToRad;
+    if (s.world.target_eccentricity != 0.0 && s.world.truth != TruthModel::kNonlinear) {
+      o.fail("eccentricity", "needs sim.truth: nonlinear (the CW truth's target is circular)");
+    }
+  }
   const double w0 = s.world.orbit.rate_rad_s();
 
   WorldParams& w = s.world;
@@ -587,6 +596,10 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   ChaserParams& c = w.chaser;
   const ConfigNode chaser = root.child("chaser");
   c.mass_kg = chaser.number("mass_kg", Range::positive());
+  c.dry_mass_kg = chaser.number("dry_mass_kg", 0.0, Range::non_negative());
+  if (c.dry_mass_kg >= c.mass_kg) {
+    chaser.fail("dry_mass_kg", "must be below chaser.mass_kg: the tank would start empty");
+  }
   c.inertia_B = chaser.mat3("inertia_kgm2");
   check_inertia(chaser, "inertia_kgm2", c.inertia_B);
   c.com_BG_m = chaser.vec3("com_BG_m");
@@ -628,6 +641,7 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
         err.number("misalignment_bias_sigma_deg", Range::between(0.0, 10.0)) * kDegToRad;
     sg.misalignment_random_rad =
         err.number("misalignment_random_sigma_deg", Range::between(0.0, 10.0)) * kDegToRad;
+    sg.position_bias_m = err.number("position_bias_sigma_m", 0.0, Range::between(0.0, 0.5));
   }
   const ConfigNode wheels = actuators.child("wheels");
   const double wheel_inertia = wheels.number("inertia_kgm2", Range::positive());

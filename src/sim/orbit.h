@@ -29,6 +29,17 @@ struct HillFrame {
 
 HillFrame hill_frame_at(const CircularOrbitParams& orbit, double t_s);
 
+// The target's state and Hill frame at t = 0 on a Keplerian ellipse in the
+// same plane: semi-major axis orbit.radius_m, eccentricity e, argument of
+// perigee arg_perigee_rad, and the argument of latitude orbit.arg_latitude0_rad
+// (so the target starts in the same direction as on the circular orbit).
+// With p = a (1 - e^2) and true anomaly nu = u - omega (Vallado, Fundamentals
+// of Astrodynamics, the perifocal state):
+//   r = p / (1 + e cos nu),  v = sqrt(mu / p) [e sin nu, 1 + e cos nu]
+// (radial and along-track components). e = 0 gives hill_frame_at(orbit, 0).
+HillFrame hill_frame_on_ellipse(const CircularOrbitParams& orbit, double eccentricity,
+                                double arg_perigee_rad);
+
 // The Hill frame of any inertial position/velocity pair and its rate for a
 // general orbit are in common/frames.h (dcm_hill_from_inertial,
 // hill_angular_velocity_H).

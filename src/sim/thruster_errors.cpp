@@ -23,7 +23,7 @@ void require(bool ok, const std::string& what) {
 
 void check_sigmas(const ThrusterErrorSigmas& s) {
   for (double v : {s.magnitude_bias_N, s.magnitude_random_N, s.misalignment_bias_rad,
-                   s.misalignment_random_rad}) {
+                   s.misalignment_random_rad, s.position_bias_m}) {
     require(std::isfinite(v) && v >= 0.0, "sigmas must be finite and >= 0");
   }
 }
@@ -47,6 +47,13 @@ ThrusterBiasSet draw_thruster_biases(const ThrusterErrorSigmas& sigma, Rng& rng)
   return bias;
 }
 
+void draw_thruster_position_errors(const ThrusterErrorSigmas& sigma, Rng& rng,
+                                   ThrusterBiasSet& bias) {
+  check_sigmas(sigma);
+  if (sigma.position_bias_m == 0.0) return;
+  for (ThrusterBias& b : bias) b.position_offset_B_m = normal_vector(sigma.position_bias_m, rng);
+}
+
 ThrusterArray::ThrusterArray(const ThrusterSet& nominal, const ThrusterBiasSet& bias,
                              const ThrusterErrorConfig& config)
     : nominal_(nominal), bias_(bias), config_(config) {
@@ -57,8 +64,14 @@ ThrusterArray::ThrusterArray(const ThrusterSet& nominal, const ThrusterBiasSet& 
     require(std::isfinite(t.thrust_N) && t.thrust_N > 0.0, id + "thrust must be > 0");
     require(std::isfinite(t.isp_s) && t.isp_s > 0.0, id + "Isp must be > 0");
     require(std::abs(t.direction_B.norm() - 1.0) < 1e-9, id + "direction must be a unit vector");
-    require(std::isfinite(bias[i].magnitude_N) && bias[i].misalignment_B_rad.allFinite(),
+    require(std::isfinite(bias[i].magnitude_N) && bias[i].misalignment_B_rad.allFinite() &&
+                bias[i].position_offset_B_m.allFinite(),
             id + "bias must be finite");
+    // Left untouched without an offset, so that the error-free model stays
+    // bit-identical to rcs_output().
+    position_BG_m_[i] = bias[i].position_offset_B_m.isZero()
+                            ? t.position_BG_m
+                            : Vec3(t.position_BG_m + bias[i].position_offset_B_m);
     // Eq. 3.51 without the per-firing term, Eq. 3.52 without R_rand.
     base_magnitude_N_[i] = t.thrust_N + (config.enabled.magnitude_bias ? bias[i].magnitude_N : 0.0);
     mounted_B_[i] = config.enabled.misalignment_bias
@@ -103,7 +116,7 @@ RcsOutput ThrusterArray::output(const Vec3& com_BG_m) const {
     const ThrusterParams& t = nominal_[i];
     const Vec3 f = direction_B_[i] * magnitude_N_[i];                      // Eq. 3.52
     out.force_B += f;                                                      // Eq. 3.53
-    out.torque_B += (t.position_BG_m - com_BG_m).cross(f);                 // Eq. 3.54-3.55
+    out.torque_B += (position_BG_m_[i] - com_BG_m).cross(f);               // Eq. 3.54-3.55
     out.mass_flow_kg_s += magnitude_N_[i] / (t.isp_s * kStandardGravity);  // Eq. 3.56-3.57
     out.thrust_sum_N += magnitude_N_[i];
   }

@@ -38,6 +38,10 @@ struct ThrusterErrorSigmas {
   double magnitude_random_N = 0.0;       // dF_rand, one value per firing
   double misalignment_bias_rad = 0.0;    // R_bias, per component of its rotation vector
   double misalignment_random_rad = 0.0;  // R_rand, per component of its rotation vector
+  // Mounting position error, one offset per thruster for the run, per axis.
+  // Drawn from a stream of its own (draw_thruster_position_errors), so that
+  // switching it on leaves the other errors' draws unchanged.
+  double position_bias_m = 0.0;
 };
 
 // Switches per source. A switched-off source is not applied, but its random
@@ -57,8 +61,9 @@ struct ThrusterErrorConfig {
 
 // Constant errors of one thruster.
 struct ThrusterBias {
-  double magnitude_N = 0.0;                // dF_bias
-  Vec3 misalignment_B_rad = Vec3::Zero();  // rotation vector of R_bias
+  double magnitude_N = 0.0;                 // dF_bias
+  Vec3 misalignment_B_rad = Vec3::Zero();   // rotation vector of R_bias
+  Vec3 position_offset_B_m = Vec3::Zero();  // mounting position error (body-geometric axes)
 };
 using ThrusterBiasSet = std::array<ThrusterBias, kThrusterCount>;
 
@@ -73,6 +78,14 @@ struct ThrusterFiring {
 // normals each (magnitude, then the x, y, z rotation-vector components).
 // Throws RuntimeError for a negative or non-finite sigma.
 ThrusterBiasSet draw_thruster_biases(const ThrusterErrorSigmas& sigma, Rng& rng);
+
+// Adds the mounting position errors to `bias`: thruster by thruster in index
+// order, three normals each (x, y, z) of sigma.position_bias_m. Draws nothing
+// when that sigma is 0. The position error moves the line of action of the
+// thrust, so it changes the torque about the centre of mass (Eq. 3.54-3.55)
+// and nothing else.
+void draw_thruster_position_errors(const ThrusterErrorSigmas& sigma, Rng& rng,
+                                   ThrusterBiasSet& bias);
 
 // The 12-thruster set with errors. Stateful only in what a real valve set
 // remembers: which valves were open at the last command, and the errors of
@@ -124,6 +137,7 @@ class ThrusterArray {
   std::array<ThrusterFiring, kThrusterCount> firing_{};
   std::array<double, kThrusterCount> magnitude_N_{};
   std::array<Vec3, kThrusterCount> direction_B_;
+  std::array<Vec3, kThrusterCount> position_BG_m_;  // nominal position + mounting error
 };
 
 }  // namespace rvd

@@ -63,7 +63,10 @@ World::World(const WorldParams& params)
               }()),
       thrusters_([&] {
         Rng rng(params.seed, "thruster_biases");
-        return ThrusterArray(params.chaser.thrusters, params.chaser.thruster_errors, rng);
+        ThrusterBiasSet bias = draw_thruster_biases(params.chaser.thruster_errors.sigma, rng);
+        Rng position_rng(params.seed, "thruster_positions");
+        draw_thruster_position_errors(params.chaser.thruster_errors.sigma, position_rng, bias);
+        return ThrusterArray(params.chaser.thrusters, bias, params.chaser.thruster_errors);
       }()),
       command_delay_(params.actuator_delay_steps, CommandFrame{}),
       sensors_(params.sensors, params.seed, epoch_),
@@ -85,7 +88,11 @@ World::World(const WorldParams& params)
 
   // The target starts on its circular orbit; the chaser is placed relative
   // to the target's Hill frame (thesis Eq. 3.35-3.39 inverted).
-  const HillFrame hill = hill_frame_at(params.orbit, 0.0);
+  if (params.target_eccentricity != 0.0 && params.truth != TruthModel::kNonlinear) {
+    throw RuntimeError("world: an eccentric target orbit needs the nonlinear truth");
+  }
+  const HillFrame hill = hill_frame_on_ellipse(params.orbit, params.target_eccentricity,
+                                               params.target_arg_perigee_rad);
   truth_.rv_TN_N = stack(hill.r_TN_N, hill.v_TN_N);
   truth_.r_CT_H = params.r0_CT_H_m;
   truth_.v_CT_H = params.v0_CT_H_mps;
@@ -93,7 +100,12 @@ World::World(const WorldParams& params)
     truth_.v_CT_H = Vec3(1.5 * params.orbit.rate_rad_s() * params.r0_CT_H_m.z(), 0.0, 0.0);
   }
   truth_.rv_CN_N = inertial_state_from_hill(truth_.rv_TN_N, stack(truth_.r_CT_H, truth_.v_CT_H));
-  if (params.v0_natural_drift && params.truth == TruthModel::kNonlinear) {
+  // On a circular target orbit the natural drift is a circular chaser orbit
+  // through r0; on an eccentric one the chaser keeps the Hill-frame drift
+  // velocity relative to the target (a circular chaser orbit would swing by
+  // about a * e relative to it).
+  if (params.v0_natural_drift && params.truth == TruthModel::kNonlinear &&
+      params.target_eccentricity == 0.0) {
     const Vec3 r_C = truth_.rv_CN_N.head<3>();
     const Vec3 normal = hill.r_TN_N.cross(hill.v_TN_N).normalized();
     const double speed = std::sqrt(params.environment.gravity.mu_m3_s2 / r_C.norm());
@@ -222,7 +234,8 @@ SensorFrame World::sense() {
 }
 
 void World::actuate(const CommandFrame& command) {
-  const CommandFrame cmd = command_delay_.push(command);
+  CommandFrame cmd = command_delay_.push(command);
+  if (propellant_exhausted()) cmd.valve_open.fill(false);
   thrusters_.command(cmd.valve_open, thruster_rng_);
   effort_.rcs = thrusters_.output(params_.chaser.com_BG_m);
   effort_.valves_open = 0;

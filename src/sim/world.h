@@ -62,7 +62,8 @@ struct DockingPortGeometry {
 };
 
 struct ChaserParams {
-  double mass_kg = 3000.0;
+  double mass_kg = 3000.0;   // wet mass at the start of the run
+  double dry_mass_kg = 0.0;  // the tank is empty at this mass (0: no limit)
   Mat3 inertia_B = Mat3::Identity();
   Vec3 com_BG_m = Vec3(-2.0, 0.0, 0.0);
   VehicleAero aero;  // mass_kg is ignored: the current mass is used
@@ -86,6 +87,11 @@ struct WorldParams {
   std::uint64_t seed = 1;
   UtcDateTime epoch_utc;
   CircularOrbitParams orbit;  // the target's initial orbit
+  // Nonlinear truth only: the target starts on an ellipse of semi-major axis
+  // orbit.radius_m instead (hill_frame_on_ellipse); the chaser's initial state
+  // stays relative to the target's Hill frame.
+  double target_eccentricity = 0.0;
+  double target_arg_perigee_rad = 0.0;
   EnvironmentParams environment;
   ChaserParams chaser;
   TargetParams target;
@@ -172,6 +178,12 @@ class World {
   PortRelative port_relative() const;
   const WorldParams& params() const { return params_; }
   double propellant_used_kg() const { return params_.chaser.mass_kg - truth_.mass_kg; }
+  // The tank is empty: the valves are held closed from the next actuation on.
+  // The mass can end below the dry mass by at most one step's flow (12
+  // thrusters for one step: about 0.2 g for the nominal RCS).
+  bool propellant_exhausted() const {
+    return params_.chaser.dry_mass_kg > 0.0 && truth_.mass_kg <= params_.chaser.dry_mass_kg;
+  }
   const WheelAssembly& wheels() const { return wheels_; }
   const ThrusterArray& thrusters() const { return thrusters_; }
   int wheel_count() const { return wheels_.count(); }
