@@ -41,12 +41,19 @@ add_test(NAME cli.missing_file
 add_test(NAME cli.out_of_range
   COMMAND ${expect} 2 "^rvdsim: --set chaser.mass_kg=-5: chaser.mass_kg must be > 0 \\(got -5\\)$" --
           $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set chaser.mass_kg=-5)
+add_test(NAME cli.dry_mass_above_wet
+  COMMAND ${expect} 2 "^rvdsim: --set chaser.dry_mass_kg=3000: chaser.dry_mass_kg must be below chaser.mass_kg: the tank would start empty$" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set chaser.dry_mass_kg=3000)
+add_test(NAME cli.eccentric_orbit_needs_nonlinear_truth
+  COMMAND ${expect} 2 "orbit.eccentricity needs sim.truth: nonlinear" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set sim.truth=cw --set orbit.eccentricity=0.001)
 add_test(NAME cli.short_run_with_plots
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_run.sh $<TARGET_FILE:rvdsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.compare
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare.sh $<TARGET_FILE:rvdsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.compare cli.bad_override_type cli.missing_key_in_file cli.unknown_key_in_file cli.missing_file
-  cli.out_of_range cli.short_run_with_plots PROPERTIES TIMEOUT 300)
+  cli.out_of_range cli.short_run_with_plots cli.dry_mass_above_wet
+  cli.eccentric_orbit_needs_nonlinear_truth PROPERTIES TIMEOUT 300)
 
 # Monte Carlo campaigns (docs/montecarlo.md): errors in the campaign file and
 # options, a tiny campaign on two threads, one run re-run alone, resume.

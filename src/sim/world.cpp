@@ -86,7 +86,7 @@ World::World(const WorldParams& params)
   wheel_rate_ = WheelValues::Zero(n_wheels);
   effort_.wheel_torque_Nm = WheelValues::Zero(n_wheels);
 
-  // The target starts on its circular orbit; the chaser is placed relative
+  // The target starts on its orbit (circular, or orbit.eccentricity); the chaser is placed relative
   // to the target's Hill frame (thesis Eq. 3.35-3.39 inverted).
   if (params.target_eccentricity != 0.0 && params.truth != TruthModel::kNonlinear) {
     throw RuntimeError("world: an eccentric target orbit needs the nonlinear truth");
@@ -99,7 +99,18 @@ World::World(const WorldParams& params)
   if (params.v0_natural_drift) {
     truth_.v_CT_H = Vec3(1.5 * params.orbit.rate_rad_s() * params.r0_CT_H_m.z(), 0.0, 0.0);
   }
-  truth_.rv_CN_N = inertial_state_from_hill(truth_.rv_TN_N, stack(truth_.r_CT_H, truth_.v_CT_H));
+  // The Hill frame's rate includes its roll about the radius from the
+  // target's out-of-plane acceleration (J2: about 1.3e-6 rad/s, 4 cm/s at
+  // 30 km), so the chaser is placed with the same acceleration that
+  // refresh_derived() uses: the relative velocity starts as configured.
+  Vec3 a_T0 = Vec3::Zero();
+  if (params.truth == TruthModel::kNonlinear) {
+    VehicleAero aero_T = params.target.aero;
+    aero_T.mass_kg = params.target.mass_kg;
+    a_T0 = orbit_accelerations(truth_.rv_TN_N, 0.0, orbit_env_, aero_T, Vec3::Zero()).total_N();
+  }
+  truth_.rv_CN_N =
+      inertial_state_from_hill(truth_.rv_TN_N, stack(truth_.r_CT_H, truth_.v_CT_H), a_T0);
   // On a circular target orbit the natural drift is a circular chaser orbit
   // through r0; on an eccentric one the chaser keeps the Hill-frame drift
   // velocity relative to the target (a circular chaser orbit would swing by

@@ -6,11 +6,13 @@
 #include <cmath>
 
 #include "common/cw.h"
+#include "common/error.h"
 #include "common/rotation.h"
 #include "gnc/curvilinear.h"
 #include "mission/run.h"
 #include "mission/scenario.h"
 #include "sim/integrator.h"
+#include "sim/orbit.h"
 #include "sim/world.h"
 
 namespace rvd {
@@ -157,6 +159,68 @@ TEST(TruthModels, FourWheelPyramidHoldsTheAttitude) {
   // Three body-axis wheels reach 0.002 deg by 2000 s in the same case.
   EXPECT_LT(rotation_angle(world.truth().q_HB) * kRadToDeg, 0.05);
   EXPECT_GT(world.truth().wheel_momentum_Nms.cwiseAbs().maxCoeff(), 0.1);  // the wheels worked
+}
+
+TEST(TruthModels, TargetStartsOnTheConfiguredEllipse) {
+  // Orbital elements recovered from the world's initial inertial state (the
+  // energy and the eccentricity vector, written out here) against the
+  // scenario's: a to a few roundings of 7e6 m, e and the true anomaly to
+  // ~1e-12.
+  const double e = 8e-4, omega_deg = 30.0, u_deg = 100.0;
+  const Scenario s =
+      load_scenario(kNominal, {"orbit.eccentricity=" + std::to_string(e),
+                               "orbit.arg_perigee_deg=30", "orbit.arg_latitude_deg=100"});
+  World world(s.world);
+  const double mu = s.world.orbit.mu_m3_s2;
+  const Vec3 r = world.truth().rv_TN_N.head<3>(), v = world.truth().rv_TN_N.tail<3>();
+  const double a = -mu / (2.0 * (0.5 * v.squaredNorm() - mu / r.norm()));
+  const Vec3 e_vec = ((v.squaredNorm() - mu / r.norm()) * r - r.dot(v) * v) / mu;
+  EXPECT_NEAR(a, s.world.orbit.radius_m, 1e-6);
+  EXPECT_NEAR(e_vec.norm(), e, 1e-12);
+  const double nu = std::atan2(e_vec.cross(r).dot(r.cross(v).normalized()), e_vec.dot(r));
+  EXPECT_NEAR(nu, (u_deg - omega_deg) * kDegToRad, 1e-9);
+  // The chaser keeps its Hill-frame start: position and natural drift speed.
+  EXPECT_LT((world.truth().r_CT_H - s.world.r0_CT_H_m).norm(), 1e-6);
+  const double w = s.world.orbit.rate_rad_s();
+  EXPECT_LT((world.truth().v_CT_H - Vec3(1.5 * w * s.world.r0_CT_H_m.z(), 0, 0)).norm(), 1e-9);
+
+  // e = 0 is the circular start, bit for bit.
+  const CircularOrbitParams& o = s.world.orbit;
+  const HillFrame c = hill_frame_at(o, 0.0), z = hill_frame_on_ellipse(o, 0.0, 1.0);
+  EXPECT_EQ(c.r_TN_N, z.r_TN_N);
+  EXPECT_EQ(c.v_TN_N, z.v_TN_N);
+  EXPECT_THROW(hill_frame_on_ellipse(o, 1.0, 0.0), RuntimeError);
+}
+
+TEST(TruthModels, EmptyTankClosesTheValves) {
+  // One gram of propellant and all twelve valves open (18 g/s): the tank
+  // empties within a few steps, then the thrust is gone and the mass stays.
+  Scenario s = load_scenario(kNominal, {"sim.truth=cw", "chaser.dry_mass_kg=2999.999"});
+  World world(s.world);
+  CommandFrame all;
+  all.valve_open.fill(true);
+  const double flow_per_step = kThrusterCount * s.world.chaser.thrusters[0].thrust_N * 1.1 /
+                               (s.world.chaser.thrusters[0].isp_s * kStandardGravity) *
+                               s.world.step_s;
+  int steps = 0;
+  while (!world.propellant_exhausted() && steps < 100) {
+    world.actuate(all);
+    world.step();
+    ++steps;
+  }
+  ASSERT_TRUE(world.propellant_exhausted());
+  EXPECT_GT(steps, 3);
+  const double m_empty = world.truth().mass_kg;
+  EXPECT_GT(m_empty, s.world.chaser.dry_mass_kg - flow_per_step);
+  const Vec3 v = world.truth().v_CT_H;
+  for (int k = 0; k < 10; ++k) {
+    world.actuate(all);
+    world.step();
+  }
+  EXPECT_EQ(world.truth().mass_kg, m_empty);
+  EXPECT_TRUE(world.effort().rcs.force_B.isZero(0.0));
+  // No thrust: only the CW drift of 0.1 s moves the velocity (~1e-7 m/s).
+  EXPECT_LT((world.truth().v_CT_H - v).norm(), 1e-6);
 }
 
 }  // namespace

@@ -163,6 +163,61 @@ TEST(ThrusterErrorsTest, DrawnBiasesHaveTheConfiguredSigma) {
   for (int i = 0; i < kThrusterCount; ++i) EXPECT_EQ(a.bias()[i].magnitude_N, b[i].magnitude_N);
 }
 
+TEST(ThrusterErrorsTest, PositionErrorsHaveTheConfiguredSigmaAndDrawNothingWhenOff) {
+  ThrusterErrorSigmas s;
+  s.position_bias_m = 0.005;
+  Rng rng(14, "positions");
+  std::vector<double> x, z;
+  for (int k = 0; k < 2000; ++k) {
+    ThrusterBiasSet b{};
+    draw_thruster_position_errors(s, rng, b);
+    for (const ThrusterBias& t : b) {
+      x.push_back(t.position_offset_B_m.x());
+      z.push_back(t.position_offset_B_m.z());
+      EXPECT_EQ(t.magnitude_N, 0.0);  // the other errors are left alone
+    }
+  }
+  expect_normal(stats(x), s.position_bias_m, "position_x");
+  expect_normal(stats(z), s.position_bias_m, "position_z");
+  // Off: no offset and the stream untouched.
+  Rng a(15, "positions"), b(15, "positions");
+  ThrusterBiasSet none{};
+  draw_thruster_position_errors(ThrusterErrorSigmas{}, a, none);
+  for (const ThrusterBias& t : none) EXPECT_TRUE(t.position_offset_B_m.isZero(0.0));
+  EXPECT_EQ(a.next_u64(), b.next_u64());
+  s.position_bias_m = -1.0;
+  EXPECT_THROW(draw_thruster_position_errors(s, a, none), RuntimeError);
+}
+
+TEST(ThrusterErrorsTest, PositionErrorMovesTheLineOfActionOnly) {
+  // One thruster offset by d: the force and mass flow are those of the
+  // nominal thruster; the torque about the centre of mass gains d x F.
+  const ThrusterSet set = table_3_16_thrusters(kThrust, kIsp);
+  ThrusterBiasSet bias{};
+  const int i = id("3Y");
+  const Vec3 d(0.004, -0.007, 0.010);
+  bias[i].position_offset_B_m = d;
+  ThrusterErrorConfig c;  // no other error
+  ThrusterArray moved(set, bias, c);
+  ThrusterArray nominal(set, ThrusterBiasSet{}, c);
+  const RcsOutput a = moved.output(kNominalCom);
+  EXPECT_TRUE(a.force_B.isZero(0.0));  // all valves closed
+  Rng unused(1, "unused");
+  const RcsOutput am = moved.fire(only(i), kNominalCom, unused);
+  const RcsOutput nm = nominal.fire(only(i), kNominalCom, unused);
+  EXPECT_EQ(am.force_B, nm.force_B);
+  EXPECT_EQ(am.mass_flow_kg_s, nm.mass_flow_kg_s);
+  const Vec3 f = set[i].direction_B * kThrust;
+  // (p + d - c) x F, expanded by hand.
+  const Vec3 r = set[i].position_BG_m + d - kNominalCom;
+  const Vec3 expected(r.y() * f.z() - r.z() * f.y(), r.z() * f.x() - r.x() * f.z(),
+                      r.x() * f.y() - r.y() * f.x());
+  EXPECT_LT((am.torque_B - expected).norm(), kRoundoff * kThrust * r.norm());
+  // The difference from the nominal torque is d x F (a few roundings of the
+  // O(10 N m) torques).
+  EXPECT_LT(((am.torque_B - nm.torque_B) - d.cross(f)).norm(), 1e-12);
+}
+
 TEST(ThrusterErrorsTest, RandomMagnitudeHasTheConfiguredSigma) {
   // The thesis' 5 % per-activation error, alone. Open and close every valve
   // 2000 times: 24000 firings.
