@@ -951,6 +951,7 @@ nlohmann::ordered_json stats_of(std::vector<Sample> s, std::size_t worst = 5) {
   j["mean"] = mean;
   j["sigma"] = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0;
   j["min"] = v.front();
+  j["p5"] = percentile_sorted(v, 5);
   j["p50"] = percentile_sorted(v, 50);
   j["p95"] = percentile_sorted(v, 95);
   j["p99"] = percentile_sorted(v, 99);
@@ -1185,8 +1186,8 @@ std::string write_campaign_aggregate(const Campaign& c, const std::string& outpu
                 static_cast<long long>(docked), static_cast<long long>(finished),
                 100.0 * a["success_rate"].get<double>(), 100.0 * lo, 100.0 * hi);
   md << buf;
-  md << "| metric | samples | mean | sigma | p50 | p95 | max | worst run |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+  md << "| metric | samples | mean | sigma | min | p5 | p50 | p95 | p99 | max | worst run |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto row = [&](const std::string& name, const nlohmann::ordered_json& s, const char* f) {
     std::string worst = "-";
     if (s.contains("worst") && !s["worst"].empty()) {
@@ -1194,7 +1195,8 @@ std::string write_campaign_aggregate(const Campaign& c, const std::string& outpu
               std::to_string(s["worst"][0]["seed"].get<std::uint64_t>()) + ")";
     }
     md << "| " << name << " | " << s["samples"].get<std::size_t>() << " | " << fmt(s, "mean", f)
-       << " | " << fmt(s, "sigma", f) << " | " << fmt(s, "p50", f) << " | " << fmt(s, "p95", f)
+       << " | " << fmt(s, "sigma", f) << " | " << fmt(s, "min", f) << " | " << fmt(s, "p5", f)
+       << " | " << fmt(s, "p50", f) << " | " << fmt(s, "p95", f) << " | " << fmt(s, "p99", f)
        << " | " << fmt(s, "max", f) << " | " << worst << " |\n";
   };
   row("propellant (kg), all runs", a["propellant_kg"], "%.3f");
