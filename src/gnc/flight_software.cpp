@@ -67,6 +67,12 @@ const char* guidance_law_name(GuidanceLaw law) {
       return "relative_lambert";
     case GuidanceLaw::kStraightLine:
       return "straight_line";
+    case GuidanceLaw::kZemZev:
+      return "zemzev";
+    case GuidanceLaw::kApn:
+      return "apn";
+    case GuidanceLaw::kGlideslope:
+      return "glideslope";
   }
   return "unknown";
 }
@@ -192,6 +198,25 @@ void FlightSoftware::enter(Phase p, double t, const std::string& why) {
     reference_ = reference_for(ph, x_guidance_, w_);
   }
   if (ph.law == GuidanceLaw::kLqr) lqr_.emplace(w_, plan.laws.lqr);
+  approach_started_ = false;
+  if (ph.docking && ph.law != GuidanceLaw::kStraightLine) start_approach(t, x_est_);
+}
+
+void FlightSoftware::start_approach(double t, const Vec6& x_hill) {
+  // The final-approach laws plan from where the chaser is: at the start of
+  // the docking leg, and again when it comes back inside the approach cone
+  // (outside it the straight-line law holds the advance and brings it back).
+  const PlanLawParams& laws = params_.plan.laws;
+  const PlanPhase& ph = current();
+  const Vec3 dock = docking_point_H();
+  approach_started_ = true;
+  approach_start_s_ = t;
+  hop_target_ = zem_zev_hop_target(x_hill, dock, laws.zemzev_approach.hop_s, ph.approach);
+  hop_end_s_ = t + laws.zemzev_approach.hop_s;
+  if (ph.law == GuidanceLaw::kGlideslope) {
+    glideslope_ = plan_glideslope(x_hill.head<3>(), dock, laws.glideslope.initial_speed_mps,
+                                  laws.glideslope.final_speed_mps, laws.glideslope.segments);
+  }
 }
 
 Vec3 FlightSoftware::docking_point_H() const {
@@ -269,6 +294,15 @@ void FlightSoftware::update_flight_manager(double t, const Vec6& x, const Vec6& 
         event(in_cone ? "back inside the approach cone"
                       : "outside the approach cone: V-bar advance held");
       }
+      if (ph.law != GuidanceLaw::kStraightLine) {
+        if (!approach_started_ || (in_cone && !telemetry_.inside_cone)) start_approach(t, x_hill);
+        // ZEM/ZEV: the next hop once this one's time is up.
+        const double hop_s = plan.laws.zemzev_approach.hop_s;
+        if (ph.law == GuidanceLaw::kZemZev && t >= hop_end_s_ - 1e-9) {
+          hop_target_ = zem_zev_hop_target(x_hill, dock, hop_s, ph.approach);
+          hop_end_s_ = t + hop_s;
+        }
+      }
       telemetry_.inside_cone = in_cone;
       break;
     }
@@ -328,13 +362,38 @@ Vec3 FlightSoftware::guidance_accel(double t, const Vec6& x, const Vec6& x_hill)
   const PlanPhase& ph = current();
   const double t_leg = t - phase_start_s_;
   if (ph.maneuver == Maneuver::kStraightLine) {
-    if (ph.docking) return straight_line_accel(x_hill, docking_point_H(), w_, ph.approach);
-    return straight_line_to_point_accel(x_hill, line_start_H_, ph.target_H_m, w_, ph.approach);
+    if (!ph.docking) {
+      return straight_line_to_point_accel(x_hill, line_start_H_, ph.target_H_m, w_, ph.approach);
+    }
+    const Vec3 dock = docking_point_H();
+    // Outside the approach cone every final-approach law hands over to the
+    // straight-line law, which holds the V-bar advance and drives the chaser
+    // back onto the axis (the cone rule of §3.1.2).
+    if (ph.law == GuidanceLaw::kStraightLine || !telemetry_.inside_cone) {
+      return straight_line_accel(x_hill, dock, w_, ph.approach);
+    }
+    switch (ph.law) {
+      case GuidanceLaw::kZemZev: {
+        ZemZevParams zp;
+        zp.min_t_go_s = laws.zemzev_approach.min_t_go_s;
+        return zem_zev_accel(x_hill, hop_target_, w_, hop_end_s_ - t, zp);
+      }
+      case GuidanceLaw::kApn:
+        return apn_approach_accel(x_hill, dock, w_, laws.apn, ph.approach);
+      case GuidanceLaw::kGlideslope:
+        return glideslope_approach_accel(glideslope_, x_hill, w_, t - approach_start_s_,
+                                         params_.pwm.period_s, laws.glideslope.min_t_go_s);
+      default:
+        return Vec3::Zero();
+    }
   }
   const bool hold = ph.maneuver == Maneuver::kHold;
   switch (ph.law) {
     case GuidanceLaw::kNone:
     case GuidanceLaw::kStraightLine:
+    case GuidanceLaw::kZemZev:
+    case GuidanceLaw::kApn:
+    case GuidanceLaw::kGlideslope:
       return Vec3::Zero();
     case GuidanceLaw::kContinuousLambert: {
       if (hold) return continuous_lambert_accel(x, transfer_target_, w_, laws.hold_horizon_s);

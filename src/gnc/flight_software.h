@@ -11,6 +11,8 @@
 #include "gnc/allocation.h"
 #include "gnc/attitude_control.h"
 #include "gnc/guidance.h"
+#include "gnc/guidance_approach.h"
+#include "gnc/guidance_classical.h"
 #include "gnc/guidance_lqr.h"
 #include "gnc/guidance_relative_lambert.h"
 #include "gnc/guidance_zemzev.h"
@@ -50,6 +52,10 @@ enum class GuidanceLaw {
   kLqr,                // Eq. 2.26-2.31
   kRelativeLambert,    // Eq. 2.32-2.40
   kStraightLine,       // forced straight line (feedback-linearised CW, §3.1.2)
+  // Final-approach laws (docking leg only, docs/guidance.md):
+  kZemZev,      // classical ZEM/ZEV in fixed-time hops, Eq. 2.5-2.9
+  kApn,         // augmented proportional navigation with a closing-speed loop, Eq. 2.1-2.4
+  kGlideslope,  // Hablani's glideslope, Eq. 2.10-2.11
 };
 const char* guidance_law_name(GuidanceLaw law);
 
@@ -88,6 +94,9 @@ struct PlanLawParams {
   ModifiedZemZevParams zemzev;
   LqrGuidanceParams lqr;
   RelativeLambertGuidanceParams relative_lambert;
+  ZemZevApproachParams zemzev_approach;
+  ApnApproachParams apn;
+  GlideslopeApproachParams glideslope;
 };
 
 struct MissionPlan {
@@ -215,6 +224,7 @@ class FlightSoftware {
   const PlanPhase& current() const { return params_.plan.phases[telemetry_.phase]; }
   void event(const std::string& text);
   Vec3 docking_point_H() const;
+  void start_approach(double t, const Vec6& x_hill);
 
   GncParams params_;
   AttitudeLqr attitude_;
@@ -237,6 +247,13 @@ class FlightSoftware {
   bool lambert_started_ = false;       // relative Lambert: departure impulse solved
   Vec3 burn_left_dv_ = Vec3::Zero();   // relative Lambert: departure impulse still to burn
   Vec3 lambert_accel_ = Vec3::Zero();  // relative Lambert: this cycle's command
+  // Final-approach laws: the current ZEM/ZEV hop and the glideslope plan,
+  // both (re)made at the start of the approach and on re-entering the cone.
+  bool approach_started_ = false;
+  double approach_start_s_ = 0.0;
+  double hop_end_s_ = 0.0;
+  Vec6 hop_target_ = Vec6::Zero();
+  GlideslopePlan glideslope_;
   Navigation navigation_;
   Vec3 last_force_B_ = Vec3::Zero();  // thrust the last valve command makes, body axes
   Vec6 x_est_ = Vec6::Zero();

@@ -448,10 +448,47 @@ GuidanceLaw read_law(const ConfigNode& n, const std::string& key,
   if (law == "lqr") return GuidanceLaw::kLqr;
   if (law == "relative_lambert") return GuidanceLaw::kRelativeLambert;
   if (law == "straight_line") return GuidanceLaw::kStraightLine;
+  if (law == "zemzev") return GuidanceLaw::kZemZev;
+  if (law == "apn") return GuidanceLaw::kApn;
+  if (law == "glideslope") return GuidanceLaw::kGlideslope;
   return GuidanceLaw::kNone;
 }
 
-void read_laws(const ConfigNode& plan, double guidance_period_s, PlanLawParams& l) {
+// Tunings of the final-approach laws (docs/guidance.md, "Final-approach laws").
+void read_approach_laws(const ConfigNode& laws, double guidance_period_s, double w,
+                        PlanLawParams& l) {
+  if (const auto z = laws.optional_child("zemzev")) {
+    ZemZevApproachParams& p = l.zemzev_approach;
+    p.min_t_go_s = z->number("min_t_go_s", p.min_t_go_s, Range::non_negative());
+    p.hop_s = z->number("hop_s", p.hop_s, Range::at_least(guidance_period_s));
+    if (p.hop_s <= p.min_t_go_s) z->fail("hop_s", "must be > min_t_go_s");
+    // Beyond w t_go = 1.2757 rad a V-bar push moves the CW end point
+    // backwards (d x(t) / d x'(0) = 4 sin(wt) / w - 3 t < 0): Eq. 2.5 then
+    // corrects the wrong way. Keep the hops well inside a fifth of an orbit.
+    if (w * p.hop_s > 1.2757) {
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%.0f", 1.2757 / w);
+      z->fail("hop_s", std::string("must be below 1.2757 / w = ") + limit +
+                           " s (beyond a fifth of an orbit the ZEM/ZEV runs away)");
+    }
+  }
+  if (const auto a = laws.optional_child("apn")) {
+    ApnApproachParams& p = l.apn;
+    p.gain = a->number("gain", p.gain, Range::positive());
+    p.min_t_go_s = a->number("min_t_go_s", p.min_t_go_s, Range::non_negative());
+    p.target_accel_weight =
+        a->number("target_accel_weight", p.target_accel_weight, Range::non_negative());
+  }
+  if (const auto g = laws.optional_child("glideslope")) {
+    GlideslopeApproachParams& p = l.glideslope;
+    p.initial_speed_mps = g->number("initial_speed_mps", p.initial_speed_mps, Range::positive());
+    p.final_speed_mps = g->number("final_speed_mps", p.final_speed_mps, Range::positive());
+    p.segments = static_cast<int>(g->integer("segments", p.segments, 1, 1000));
+    p.min_t_go_s = g->number("min_t_go_s", p.min_t_go_s, Range::non_negative());
+  }
+}
+
+void read_laws(const ConfigNode& plan, double guidance_period_s, double w, PlanLawParams& l) {
   l.lambert_segments = static_cast<int>(plan.integer("lambert_segments", 1, 1, 2));
   l.hold_horizon_s = plan.number("hold_horizon_s", Range::positive());
   l.relative_lambert.period_s = guidance_period_s;  // one impulse per guidance cycle
@@ -473,13 +510,14 @@ void read_laws(const ConfigNode& plan, double guidance_period_s, PlanLawParams& 
     l.relative_lambert.min_t_go_s =
         r->number("min_t_go_s", l.relative_lambert.min_t_go_s, Range::non_negative());
   }
+  read_approach_laws(*laws, guidance_period_s, w, l);
 }
 
 // gnc.plan: the legs of the mission (thesis §3.1.1-3.1.2), each flattened
 // into its maneuver phase and, if it has one, the hold at its end point.
-MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s) {
+MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w) {
   MissionPlan p;
-  read_laws(plan, guidance_period_s, p.laws);
+  read_laws(plan, guidance_period_s, w, p.laws);
   const std::vector<ConfigNode> legs = plan.items("legs");
   if (legs.empty()) plan.fail("legs", "must list at least one leg");
   for (std::size_t i = 0; i < legs.size(); ++i) {
@@ -496,8 +534,12 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s) {
       ph.min_duration_s = leg.number("min_duration_s", Range::non_negative());
     } else if (m == "straight_line") {
       ph.maneuver = Maneuver::kStraightLine;
-      ph.law = read_law(leg, "guidance", {"straight_line"});
       ph.docking = leg.boolean("docking");
+      // The final-approach laws fly the docking leg only (they end in
+      // contact, not on a point at rest).
+      ph.law = ph.docking
+                   ? read_law(leg, "guidance", {"straight_line", "zemzev", "apn", "glideslope"})
+                   : read_law(leg, "guidance", {"straight_line"});
       if (!ph.docking) {
         ph.target_H_m = leg.vec3("to_H_m");
         ph.position_tol_m = leg.number("position_tol_m", Range::positive());
@@ -756,7 +798,7 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   g.desaturation.duty = desat.number("duty", Range{0.0, 1.0, true, false});
   g.desaturation.translate_while_unloading = desat.boolean("translate_while_unloading");
 
-  g.plan = read_plan(gnc.child("plan"), g.pwm.period_s);
+  g.plan = read_plan(gnc.child("plan"), g.pwm.period_s, s.world.orbit.rate_rad_s());
   if (g.plan.docking_phase() < 0 && g.plan.phases.back().maneuver != Maneuver::kHold) {
     // Without a docking leg the plan must end on a hold, or the last leg's
     // guidance would have nothing to hand over to.

@@ -519,3 +519,110 @@ TEST(PlanLaws, AttitudeLawIsSelectable) {
 
 }  // namespace
 }  // namespace rvd
+
+namespace rvd {
+namespace {
+
+// The final-approach laws on the docking leg (rvdsim compare --laws zemzev,
+// apn, glideslope), the rest of the plan as shipped, on the
+// thesis-comparable ideal case. One whole mission per test.
+struct ApproachRun {
+  Scenario scenario;
+  RunResult result;
+};
+
+ApproachRun fly_approach_with(const std::string& law) {
+  const Scenario plain = load_scenario(kNominal, thesis_case());
+  std::vector<std::string> o = thesis_case();
+  for (const std::string& l : law_overrides(plain, law)) o.push_back(l);
+  ApproachRun run{load_scenario(kNominal, o), {}};
+  const int dock = run.scenario.gnc.plan.docking_phase();
+  EXPECT_EQ(guidance_law_name(run.scenario.gnc.plan.phases[dock].law), law);
+  // The transfers keep the scenario's law.
+  EXPECT_EQ(run.scenario.gnc.plan.phases[1].law, GuidanceLaw::kContinuousLambert);
+  run.result = run_mission(run.scenario, {});
+  return run;
+}
+
+// Docked inside the envelope, at about the docking speed the law was set up
+// for, and the final approach's delta-V against what forced V-bar motion from
+// S3 must cost: 2 w L on R-bar (L = 496.5 m, 1.10 m/s) plus the cruise speed
+// gained and lost along V-bar; the straight-line law measures 1.35 m/s.
+void expect_docked(const ApproachRun& run, double max_final_dv_mps) {
+  const RunResult& r = run.result;
+  ASSERT_TRUE(r.docked) << r.end_reason;
+  ASSERT_TRUE(r.contact.happened);
+  const DockingEnvelope& e = run.scenario.envelope;
+  const PortRelative& c = r.contact.at;
+  EXPECT_LE(c.lateral_m, e.max_lateral_misalignment_m);
+  EXPECT_LE(c.lateral_speed_mps, e.max_lateral_speed_mps);
+  EXPECT_GE(c.closing_speed_mps, e.min_closing_speed_mps);
+  EXPECT_LE(c.closing_speed_mps, e.max_closing_speed_mps);
+  EXPECT_LE(c.angular_misalignment_deg, e.max_angular_misalignment_deg);
+  EXPECT_LE(c.angular_rate_deg_s, e.max_angular_rate_deg_s);
+  EXPECT_NEAR(c.closing_speed_mps, 0.03, 0.005);
+  const PhaseRecord* fa = find_phase(r, "final_approach");
+  ASSERT_NE(fa, nullptr);
+  const double w = run.scenario.world.orbit.rate_rad_s();
+  EXPECT_GT(fa->delta_v_mps, 2.0 * w * 496.5);
+  EXPECT_LT(fa->delta_v_mps, max_final_dv_mps);
+  // The whole mission stays within 15 % of the plan's ideal propellant.
+  EXPECT_LT(r.propellant_kg, 1.15 * kPlanPropellantKg);
+  std::printf("%s: %.3f kg, final approach %.4f m/s (%.3f kg), contact %.4f m/s, %.4f m off\n",
+              guidance_law_name(run.scenario.gnc.plan.phases.back().law), r.propellant_kg,
+              fa->delta_v_mps, fa->propellant_kg, c.closing_speed_mps, c.lateral_m);
+}
+
+TEST(ApproachLaws, ZemZevHopsDockInTheIdealCase) {
+  expect_docked(fly_approach_with("zemzev"), 1.6);
+}
+
+TEST(ApproachLaws, ApnDocksInTheIdealCase) {
+  expect_docked(fly_approach_with("apn"), 1.6);
+}
+
+TEST(ApproachLaws, GlideslopeDocksInTheIdealCase) {
+  expect_docked(fly_approach_with("glideslope"), 1.6);
+}
+
+TEST(ApproachLaws, TuningsAreValidatedWithTheirPlace) {
+  const Scenario s = load_scenario(
+      kNominal, {"gnc.plan.laws.zemzev.hop_s=300", "gnc.plan.laws.apn.gain=4",
+                 "gnc.plan.laws.glideslope.segments=20", "gnc.plan.legs.3.guidance=glideslope"});
+  EXPECT_EQ(s.gnc.plan.laws.zemzev_approach.hop_s, 300.0);
+  EXPECT_EQ(s.gnc.plan.laws.apn.gain, 4.0);
+  EXPECT_EQ(s.gnc.plan.laws.glideslope.segments, 20);
+  EXPECT_EQ(s.gnc.plan.phases.back().law, GuidanceLaw::kGlideslope);
+  auto message = [](const std::vector<std::string>& o) {
+    try {
+      load_scenario(kNominal, o);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // Beyond a fifth of an orbit the ZEM/ZEV runs away: refused.
+  EXPECT_NE(
+      message({"gnc.plan.laws.zemzev.hop_s=1500"}).find("gnc.plan.laws.zemzev.hop_s must be below"),
+      std::string::npos);
+  EXPECT_NE(message({"gnc.plan.laws.glideslope.final_speed_mps=0"})
+                .find("gnc.plan.laws.glideslope.final_speed_mps must be"),
+            std::string::npos);
+  EXPECT_NE(message({"gnc.plan.laws.apn.no_such_key=1"}).find("not a known key"),
+            std::string::npos);
+  // The final-approach laws fly the docking leg only.
+  EXPECT_NE(message({"gnc.plan.legs.1.guidance=apn"}).find("gnc.plan.legs[1].guidance"),
+            std::string::npos);
+  // The nominal plan keeps the straight line.
+  EXPECT_EQ(load_scenario(kNominal, {}).gnc.plan.phases.back().law, GuidanceLaw::kStraightLine);
+}
+
+TEST(ApproachLaws, CompareMapsApproachLawsOnTheDockingLegOnly) {
+  const Scenario plain = load_scenario(kNominal, {});
+  const std::vector<std::string> o = law_overrides(plain, "apn");
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_EQ(o[0], "gnc.plan.legs.3.guidance=apn");
+}
+
+}  // namespace
+}  // namespace rvd
