@@ -5,7 +5,9 @@ usage: plot_compare.py DIR LAW [LAW ...]
 
 Reads DIR/<LAW>/truth.csv and DIR/<LAW>/gnc.csv of each law and writes
 DIR/compare_trajectory.png (V-bar/R-bar plane, whole mission and inside
-600 m), DIR/compare_force.png (guidance force against V-bar distance) and
+600 m), DIR/compare_approach.png (the final approach: R-bar and H-bar offsets
+against V-bar inside 550 m, with the truth's safety corridor inside 30 m),
+DIR/compare_force.png (guidance force against V-bar distance) and
 DIR/compare_propellant.png (propellant against time).
 """
 import os
@@ -48,6 +50,30 @@ def main():
     ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "compare_trajectory.png"), dpi=110)
+    plt.close(fig)
+
+    # The final approach on a lateral scale: the offsets that decide the
+    # contact conditions, against the safety corridor (config/nominal.yaml:
+    # 0.5 m + 10 deg inside 30 m of the port, about x = -3.5 m for the
+    # chaser's centre of mass).
+    fig, axes = plt.subplots(2, 1, figsize=(11, 7), sharex=True)
+    axial = np.linspace(0.0, 30.0, 50)
+    edge = 0.5 + axial * np.tan(np.radians(10.0))
+    for a, col, name in ((axes[0], "r_CT_H_z_m", "R-bar z [m]"), (axes[1], "r_CT_H_y_m", "H-bar y [m]")):
+        for law, t, _ in runs:
+            near = t["r_CT_H_x_m"] > -550.0
+            a.plot(t["r_CT_H_x_m"][near], t[col][near], label=law, lw=1)
+        a.plot(-3.5 - axial, edge, "k--", lw=0.8)
+        a.plot(-3.5 - axial, -edge, "k--", lw=0.8, label="safety corridor")
+        a.set_ylabel(name)
+        a.set_ylim(-3.0, 3.0)
+        a.grid(True)
+    axes[0].invert_yaxis()
+    axes[0].legend(fontsize=8)
+    axes[1].set_xlabel("V-bar x [m]")
+    axes[0].set_title("final approach")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "compare_approach.png"), dpi=110)
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(9, 5))

@@ -146,7 +146,9 @@ int main(int argc, char** argv) {
       "compare", "fly the scenario once per guidance law and tabulate the results");
   compare->add_option("scenario", scenario_file, "scenario YAML file")->required();
   std::string laws = "continuous_lambert,modified_zemzev,lqr,relative_lambert";
-  compare->add_option("--laws", laws, "comma-separated guidance laws for the transfers and holds");
+  compare->add_option(
+      "--laws", laws,
+      "comma-separated guidance laws: for the transfers and holds, or for the final approach");
   std::string errors = "on";
   compare
       ->add_option("--errors", errors,

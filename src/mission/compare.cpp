@@ -1,5 +1,6 @@
 #include "mission/compare.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -51,12 +52,31 @@ const std::vector<std::string>& comparable_laws() {
   return laws;
 }
 
+const std::vector<std::string>& comparable_approach_laws() {
+  static const std::vector<std::string> laws = {"straight_line", "zemzev", "apn", "glideslope"};
+  return laws;
+}
+
 std::vector<std::string> law_overrides(const Scenario& s, const std::string& law) {
-  bool known = false;
-  for (const std::string& l : comparable_laws()) known = known || l == law;
-  if (!known) {
+  auto listed = [&](const std::vector<std::string>& laws) {
+    return std::find(laws.begin(), laws.end(), law) != laws.end();
+  };
+  if (listed(comparable_approach_laws())) {
+    // A final-approach law goes on the docking leg only; the transfers and
+    // holds keep the scenario's laws.
+    std::vector<std::string> o;
+    for (const PlanPhase& ph : s.gnc.plan.phases) {
+      if (ph.maneuver == Maneuver::kStraightLine && ph.docking) {
+        o.push_back("gnc.plan.legs." + std::to_string(ph.leg) + ".guidance=" + law);
+      }
+    }
+    if (o.empty()) throw ConfigError("--laws: '" + law + "' needs a docking leg in the plan");
+    return o;
+  }
+  if (!listed(comparable_laws())) {
     std::string list;
     for (const std::string& l : comparable_laws()) list += (list.empty() ? "" : ", ") + l;
+    for (const std::string& l : comparable_approach_laws()) list += ", " + l;
     throw ConfigError("--laws: unknown law '" + law + "' (known: " + list + ")");
   }
   std::vector<std::string> o;
@@ -113,9 +133,27 @@ void write_comparison(const std::string& dir, const std::vector<CompareEntry>& e
   md +=
       "| law | docked | end | propellant kg | delta-V m/s | closing m/s | lateral m/s | "
       "offset m | attitude deg | rate deg/s |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  // compare.csv: one row per law; after the run's totals and contact
+  // conditions, four columns per phase of the plan (the phases of every
+  // entry, in plan order): delta-V, propellant, and for the phases that end
+  // on a point the true position and speed error there. A phase the run did
+  // not reach has empty cells.
+  std::vector<std::string> phase_names;
+  for (const CompareEntry& e : entries) {
+    for (const PlanPhase& ph : e.scenario.gnc.plan.phases) {
+      if (std::find(phase_names.begin(), phase_names.end(), ph.name) == phase_names.end()) {
+        phase_names.push_back(ph.name);
+      }
+    }
+  }
   std::string csv =
       "law,docked,end_reason,propellant_kg,delta_v_mps,closing_speed_mps,lateral_speed_mps,"
-      "lateral_misalignment_m,angular_misalignment_deg,angular_rate_deg_s\n";
+      "lateral_misalignment_m,angular_misalignment_deg,angular_rate_deg_s";
+  for (const std::string& n : phase_names) {
+    csv += "," + n + "_delta_v_mps," + n + "_propellant_kg," + n + "_end_error_m," + n +
+           "_end_speed_mps";
+  }
+  csv += "\n";
   std::string phases_md =
       "\n## Per phase: delta-V [m/s] and accuracy at the end point (position m / speed m/s)\n\n"
       "| law | phase | maneuver | guidance | delta-V | propellant kg | end error m | end speed "
@@ -133,10 +171,10 @@ void write_comparison(const std::string& dir, const std::vector<CompareEntry>& e
             fmt("%.4f", c.angular_rate_deg_s) + " |\n";
       csv += fmt("%.6f", c.closing_speed_mps) + "," + fmt("%.6f", c.lateral_speed_mps) + "," +
              fmt("%.6f", c.lateral_m) + "," + fmt("%.6f", c.angular_misalignment_deg) + "," +
-             fmt("%.6f", c.angular_rate_deg_s) + "\n";
+             fmt("%.6f", c.angular_rate_deg_s);
     } else {
       md += "- | - | - | - | - |\n";
-      csv += ",,,,\n";
+      csv += ",,,,";
     }
     nlohmann::ordered_json run;
     run["law"] = e.law;
@@ -161,6 +199,20 @@ void write_comparison(const std::string& dir, const std::vector<CompareEntry>& e
       }
       acc.push_back(a);
     }
+    for (const std::string& n : phase_names) {
+      std::string cells = ",,,";
+      for (std::size_t i = 0; i < r.phases.size() && i < plan.size(); ++i) {
+        if (r.phases[i].name != n) continue;
+        double dr = 0.0, dv = 0.0;
+        const bool has = accuracy(plan[i], r.phases[i], &dr, &dv);
+        cells = fmt("%.6f", r.phases[i].delta_v_mps) + "," +
+                fmt("%.6f", r.phases[i].propellant_kg) + "," +
+                (has ? fmt("%.6f", dr) : std::string()) + "," +
+                (has ? fmt("%.6f", dv) : std::string());
+      }
+      csv += "," + cells;
+    }
+    csv += "\n";
     run["phase_accuracy"] = acc;
     j["runs"].push_back(run);
   }

@@ -1,7 +1,8 @@
 // `rvdsim compare`: the same scenario flown once per guidance law (thesis
 // §4.2, Figs. 4.13-4.18), ideal or with the scenario's errors, and a table of
 // the results (docking, contact conditions, propellant, delta-V per phase,
-// maneuver accuracy at each waypoint) as markdown, CSV and JSON.
+// maneuver accuracy at each waypoint) as markdown, CSV and JSON. The CSV has
+// one row per law with the per-phase numbers as columns.
 #pragma once
 
 #include <string>
@@ -15,11 +16,16 @@ namespace rvd {
 // The laws a comparison can select for the transfers and holds.
 const std::vector<std::string>& comparable_laws();
 
-// The --set overrides that make `scenario` fly `law` on every transfer leg
-// (and on the holds, for the tracking laws): the relative Lambert law flies
-// the thesis' two-impulse legs (Hohmann-like, radial boost: half an orbit,
-// §3.1.1) in place of the continuous ones, the continuous laws the reverse.
-// Throws ConfigError for an unknown law.
+// The laws a comparison can select for the final approach (the docking leg).
+const std::vector<std::string>& comparable_approach_laws();
+
+// The --set overrides that make `scenario` fly `law`. A transfer law goes on
+// every transfer leg (and on the holds, for the tracking laws): the relative
+// Lambert law flies the thesis' two-impulse legs (Hohmann-like, radial
+// boost: half an orbit, §3.1.1) in place of the continuous ones, the
+// continuous laws the reverse. A final-approach law goes on the docking leg
+// only. Throws ConfigError for an unknown law, or for a final-approach law
+// on a plan without a docking leg.
 std::vector<std::string> law_overrides(const Scenario& scenario, const std::string& law);
 
 // The ideal case: ideal navigation, error-free sensors and actuators.
