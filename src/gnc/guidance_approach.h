@@ -47,7 +47,7 @@ Vec6 zem_zev_hop_target(const Vec6& state, const Vec3& docking_point_H, double h
 // compensation over-corrects the Coriolis term, which depends on the chaser's
 // own velocity rather than being a constant target acceleration, and with
 // t_go = range / Vc near an orbit PN's 1/t_go feedback is too weak to stop the
-// drift (measured: 75 m off V-bar, contact coming up R-bar). Weight 1 cancels
+// drift (measured in the CW loop: 75 m off V-bar). Weight 1 cancels
 // the CW terms across the LOS: the LOS then stays put and the chaser flies the
 // straight line it started on into the port.
 struct ApnApproachParams {
