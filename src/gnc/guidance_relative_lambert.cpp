@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "common/cw.h"
 #include "common/error.h"
@@ -105,6 +106,124 @@ Vec3 relative_lambert_accel(const Vec6& x, const Vec3& r_f, double w, double t_g
   }
   const Vec3 a = dv / p.period_s;
   return a.cwiseMax(-p.max_accel_mps2).cwiseMin(p.max_accel_mps2);
+}
+
+namespace {
+
+// Response at t_f to a unit velocity change spread evenly over an arc (the
+// constant acceleration dV / length held over it): the columns of
+// cw_pulse_response divided by the length. Solving for the arcs' delta-V
+// rather than their accelerations keeps the columns of a one-period arc and
+// of a 1500 s arc of the same size.
+Eigen::Matrix<double, 6, 3> arc_response_per_dv(double w, double t_f, const BurnArc& arc) {
+  const double length = arc.end_s - arc.start_s;
+  return cw_pulse_response(w, t_f, arc.start_s, arc.end_s) / length;
+}
+
+Vec6 target_state(const Vec3& r_f, LambertArrival arrival, double w) {
+  Vec6 x;
+  x << r_f, desired_arrival_velocity(arrival, w, r_f.z());
+  return x;
+}
+
+}  // namespace
+
+void solve_two_arcs(const Vec6& x0, const Vec6& target, double w, BurnArc& a, BurnArc& b) {
+  if (!(a.end_s > a.start_s) || !(b.end_s > b.start_s) || a.start_s < 0.0 || b.start_s < a.end_s) {
+    throw RuntimeError("relative Lambert: burn arcs must be ordered, not overlap and last > 0 s");
+  }
+  const double t_f = b.end_s;
+  // Shortfall at t_f of the free motion (Eq. 2.15-2.20 without gamma), to be
+  // made up by the two arcs' forced responses (superposition: the CW
+  // equations are linear).
+  const Vec6 rhs = target - cw_transition(w, t_f) * x0;
+  Mat6 m;
+  m.leftCols<3>() = arc_response_per_dv(w, t_f, a);
+  m.rightCols<3>() = arc_response_per_dv(w, t_f, b);
+  // In plane the four conditions and four unknowns are independent for
+  // separate arcs; out of plane (y, y') the two arcs' responses are parallel
+  // when the arcs are alike and half an orbit apart (y is a pure oscillation
+  // of period T), so the smallest-norm least-squares solution is taken.
+  Eigen::JacobiSVD<Mat6> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  svd.setThreshold(1e-9);
+  const Vec6 dv = svd.solve(rhs);
+  a.accel = dv.head<3>() / (a.end_s - a.start_s);
+  b.accel = dv.tail<3>() / (b.end_s - b.start_s);
+}
+
+FiniteBurnTransfer finite_burn_lambert(const Vec6& x0, const Vec3& r_f, double w, double t,
+                                       double plan_accel, const RelativeLambertParams& p,
+                                       double min_burn_s) {
+  if (!(plan_accel > 0.0) || !std::isfinite(plan_accel)) {
+    throw RuntimeError("relative Lambert: finite burns need a finite acceleration > 0");
+  }
+  FiniteBurnTransfer f;
+  f.impulsive = relative_lambert(x0, r_f, w, t, p);
+  f.impulse_separation_s = t;
+  const Vec6 target = target_state(r_f, p.arrival, w);
+  // First guess: each impulse burnt at the planned acceleration on its
+  // largest axis (the thrusters act per body axis, one pair each).
+  auto burn = [&](double dv) { return std::max(dv / plan_accel, min_burn_s); };
+  double tau1 = burn(f.impulsive.departure_dv.cwiseAbs().maxCoeff());
+  double tau2 = burn(f.impulsive.arrival_dv.cwiseAbs().maxCoeff());
+  for (int it = 0; it < 200; ++it) {
+    // Arcs centred on the impulse times tau_1 / 2 and tau_1 / 2 + t: they
+    // must not overlap, i.e. (tau_1 + tau_2) / 2 < t.
+    if (!(0.5 * (tau1 + tau2) < t)) {
+      throw RuntimeError("relative Lambert: finite burns of " + fmt("%.0f", tau1) + " s and " +
+                         fmt("%.0f", tau2) + " s at " + fmt("%.3g", plan_accel) +
+                         " m/s^2 overlap in a transfer of " + fmt("%.0f", t) +
+                         " s: not enough thrust");
+    }
+    const double duration = t + 0.5 * (tau1 + tau2);
+    BurnArc dep{0.0, tau1, Vec3::Zero()};
+    BurnArc arr{duration - tau2, duration, Vec3::Zero()};
+    solve_two_arcs(x0, target, w, dep, arr);
+    // The delta-V an arc delivers is |a| tau: lengthen or shorten it so that
+    // its largest component is the planned acceleration.
+    const double next1 = burn(tau1 * dep.accel.cwiseAbs().maxCoeff());
+    const double next2 = burn(tau2 * arr.accel.cwiseAbs().maxCoeff());
+    if (std::abs(next1 - tau1) < 1e-6 && std::abs(next2 - tau2) < 1e-6) {
+      f.duration_s = duration;
+      f.departure = dep;
+      f.arrival = arr;
+      return f;
+    }
+    tau1 = next1;
+    tau2 = next2;
+  }
+  throw RuntimeError("relative Lambert: the finite-burn arcs did not settle");
+}
+
+Vec3 finite_burn_lambert_accel(const Vec6& x, const Vec3& r_f, double w,
+                               const FiniteBurnTransfer& plan, double t_leg, double max_accel,
+                               const RelativeLambertGuidanceParams& p) {
+  const Vec6 target = target_state(r_f, p.lambert.arrival, w);
+  const double dt = p.period_s;
+  const double t_go = plan.duration_s - t_leg;
+  Vec3 a = Vec3::Zero();
+  if (t_go <= std::max(p.min_t_go_s, dt)) {
+    // The last seconds: the arrival velocity, as the impulsive law does.
+    a = (target.tail<3>() - x.tail<3>()) / dt;
+  } else if (t_leg + dt <= plan.arrival.start_s) {
+    // Departure arc, then coast: what is left of the departure arc (at least
+    // one period: in the coast a correction impulse) and the planned arrival
+    // arc, re-solved from the current state.
+    const double left = plan.departure.end_s - t_leg;
+    BurnArc dep{0.0, std::max(left, dt), Vec3::Zero()};
+    BurnArc arr{plan.arrival.start_s - t_leg, t_go, Vec3::Zero()};
+    solve_two_arcs(x, target, w, dep, arr);
+    a = dep.accel;
+    if (left < dt && (a * dt).cwiseAbs().maxCoeff() < p.correction_deadband_mps) a.setZero();
+  } else {
+    // Arrival arc: its remainder as two constant halves, exact in plane; on
+    // the plan both halves are the planned arrival acceleration.
+    BurnArc first{0.0, 0.5 * t_go, Vec3::Zero()};
+    BurnArc second{0.5 * t_go, t_go, Vec3::Zero()};
+    solve_two_arcs(x, target, w, first, second);
+    a = first.accel;
+  }
+  return a.cwiseMax(-max_accel).cwiseMin(max_accel);
 }
 
 }  // namespace rvd

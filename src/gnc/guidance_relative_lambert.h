@@ -46,8 +46,60 @@ RelativeLambertSolution relative_lambert(const Vec6& state, const Vec3& target_p
                                          double transfer_time_s,
                                          const RelativeLambertParams& params = {});
 
+// Finite-burn relative Lambert: each impulse of the two-impulse transfer is
+// flown as a constant-acceleration arc centred on its impulse time, and the
+// two arcs' accelerations are re-solved from the closed-form CW response of a
+// constant-thrust arc (cw_pulse_response, the corrected Eq. 2.49-2.51) so
+// that the transfer ends exactly on the target state. With a thruster pair of
+// 6.7e-4 m/s^2 and impulses of 0.7-0.8 m/s an arc lasts 1000-1600 s, a third
+// to a half of the half-orbit transfer: an impulse spread over that long no
+// longer lands where the impulsive solution says.
+struct BurnArc {
+  double start_s = 0.0;  // from the start of the transfer
+  double end_s = 0.0;
+  Vec3 accel = Vec3::Zero();  // constant, Hill frame [m/s^2]
+};
+
+struct FiniteBurnTransfer {
+  RelativeLambertSolution impulsive;  // the two impulses the arcs replace
+  double impulse_separation_s = 0.0;  // time between the impulses (the impulsive transfer time)
+  double duration_s = 0.0;            // first arc's start to second arc's end
+  BurnArc departure;                  // [0, tau_1]
+  BurnArc arrival;                    // [duration - tau_2, duration]
+};
+
+// The accelerations of two constant-thrust arcs [a.start, a.end] and
+// [b.start, b.end] (seconds from now, b.end = t_f) that take `state` to
+// `target` (position and velocity) at t_f: the six conditions
+//   target - Phi(t_f) state = G_a a + G_b b,
+//   G_i = Gamma(t_f - start_i) - Gamma(t_f - end_i),
+// solved in the least-squares, smallest-norm sense (out of plane the
+// response can be singular, e.g. arcs T/2 apart; in plane, for arcs that do
+// not overlap, it is regular). Writes a.accel and b.accel.
+void solve_two_arcs(const Vec6& state, const Vec6& target, double w, BurnArc& a, BurnArc& b);
+
+// Finite-burn transfer from `state` to target_position (velocity of
+// params.arrival) whose impulses are transfer_time_s apart: arc lengths
+// tau_i are iterated until the largest Hill component of each arc's
+// acceleration is plan_accel_mps2 (an arc's delta-V grows with its length,
+// the finite-burn loss, so tau_i = |dV_i| / a is the first guess only), with
+// tau_i >= min_burn_s. The transfer lasts transfer_time_s + (tau_1 + tau_2)/2.
+// Throws RuntimeError if the arcs would overlap (not enough thrust for this
+// transfer time) or the iteration does not settle.
+FiniteBurnTransfer finite_burn_lambert(const Vec6& state, const Vec3& target_position, double w,
+                                       double transfer_time_s, double plan_accel_mps2,
+                                       const RelativeLambertParams& params = {},
+                                       double min_burn_s = 10.0);
+
 struct RelativeLambertGuidanceParams {
   RelativeLambertParams lambert;
+  // Finite burns: the arcs are planned at this fraction of the thrust
+  // available (one pair per axis); the rest is the closed loop's margin for
+  // thrust and navigation errors and for the nonlinear truth.
+  double plan_accel_fraction = 0.8;
+  // Coast corrections (one guidance period long) smaller than this are not
+  // flown: a navigation error of a few mm/s would otherwise fire every period.
+  double correction_deadband_mps = 0.002;
   // Guidance period [s]: an impulse is flown as dV / period held for one
   // period, and re-solved from the new state at the next period.
   double period_s = 1.0;
@@ -64,5 +116,18 @@ struct RelativeLambertGuidanceParams {
 // period. Saturated per axis.
 Vec3 relative_lambert_accel(const Vec6& state, const Vec3& target_position, double w, double t_go,
                             const RelativeLambertGuidanceParams& params = {});
+
+// Closed-loop finite-burn law, t_leg seconds after the start of `plan`; the
+// command is saturated per Hill axis at max_accel_mps2 (the thrust there is).
+// Re-solved every period from the current state with the time left:
+//  - departure arc (and the coast after it): the departure arc's remainder,
+//    at least one period long (in the coast: a correction, flown only above
+//    correction_deadband_mps), and the planned arrival arc;
+//  - arrival arc: its remainder split into two constant halves, solved
+//    exactly (four in-plane conditions, four unknowns), the first flown;
+//  - t_go <= min_t_go_s: the arrival velocity (rest or drift) over a period.
+Vec3 finite_burn_lambert_accel(const Vec6& state, const Vec3& target_position, double w,
+                               const FiniteBurnTransfer& plan, double t_leg, double max_accel_mps2,
+                               const RelativeLambertGuidanceParams& params = {});
 
 }  // namespace rvd

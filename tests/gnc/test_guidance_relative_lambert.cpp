@@ -255,5 +255,111 @@ TEST(RelativeLambert, ArrivalAndCoastPhasesOfTheClosedLoopLaw) {
             (drift - x.tail<3>()) / p.period_s);
 }
 
+// One thruster pair on the 3000 kg chaser, and the arcs' planned share of it.
+constexpr double kPairAccel = 2.0 / 3000.0;
+constexpr double kPlanAccel = 0.8 * kPairAccel;
+
+// Where a drift orbit dz below S2 must start a finite Hohmann leg: half the
+// departure arc before the impulse point of Eq. 3.6-3.7, so that the arc is
+// centred on it.
+Vec6 hohmann_lead_start(double dz, double tau1) {
+  const Vec3 impulse_point(-3000.0 - 0.75 * kPi * dz, 0, dz);
+  const double vx = 1.5 * kW * dz;
+  return state(impulse_point - Vec3(vx * 0.5 * tau1, 0, 0), Vec3(vx, 0, 0));
+}
+
+Vec6 fly_open_loop(const Vec6& x0, const FiniteBurnTransfer& f) {
+  Vec6 x = cw_propagate(x0, kW, f.departure.end_s, f.departure.accel);
+  x = cw_propagate(x, kW, f.arrival.start_s - f.departure.end_s);
+  return cw_propagate(x, kW, f.arrival.end_s - f.arrival.start_s, f.arrival.accel);
+}
+
+TEST(RelativeLambertFiniteBurn, ArcsReachTheTargetStateOnTheCwPlant) {
+  // The two constant-thrust arcs, propagated with the CW closed form
+  // (cw_propagate, independent of the pulse responses the solver uses),
+  // end on the target at rest, and each arc's largest component is the
+  // planned acceleration. Measured: for these two legs the arcs centred on
+  // the impulse times cost the impulses' delta-V (Eq. 3.6: 2 w dz / 4;
+  // Eq. 3.10: 2 w dx / 4) to 1e-5 relative, with arcs of exactly
+  // (w d / 4) / a: no finite-burn loss in the CW model.
+  const double dz = 3000.0;
+  const double tau_guess = 0.25 * kW * dz / kPlanAccel;
+  for (const auto& [start, target, ideal, name] :
+       {std::tuple{hohmann_lead_start(dz, tau_guess), kS2, 0.5 * kW * dz, "Hohmann leg to S2"},
+        std::tuple{kS2, kS3, 0.5 * kW * 2500.0, "radial boost S2-S3"}}) {
+    const FiniteBurnTransfer f =
+        finite_burn_lambert(start, target.head<3>(), kW, kT / 2, kPlanAccel);
+    const Vec6 end = fly_open_loop(start, f);
+    const double tau1 = f.departure.end_s, tau2 = f.arrival.end_s - f.arrival.start_s;
+    const double dv = (f.departure.accel * tau1).norm() + (f.arrival.accel * tau2).norm();
+    const double impulsive = ideal;
+    std::printf(
+        "finite-burn %s: arcs %.1f s + %.1f s over %.1f s, dV %.5f m/s (impulsive %.5f), end "
+        "%.2e m, %.2e m/s\n",
+        name, tau1, tau2, f.duration_s, dv, impulsive, (end.head<3>() - target.head<3>()).norm(),
+        end.tail<3>().norm());
+    EXPECT_LT((end.head<3>() - target.head<3>()).norm(), 1e-6) << name;
+    EXPECT_LT(end.tail<3>().norm(), 1e-9) << name;
+    EXPECT_NEAR(f.departure.accel.cwiseAbs().maxCoeff(), kPlanAccel, 1e-9 * kPlanAccel) << name;
+    EXPECT_NEAR(f.arrival.accel.cwiseAbs().maxCoeff(), kPlanAccel, 1e-9 * kPlanAccel) << name;
+    EXPECT_NEAR(f.duration_s, kT / 2 + 0.5 * (tau1 + tau2), 1e-9) << name;
+    EXPECT_NEAR(dv, impulsive, 1e-5 * impulsive) << name;
+  }
+}
+
+TEST(RelativeLambertFiniteBurn, ShortArcsTendToTheImpulses) {
+  // With a thousand times the thrust the arcs last about a second and each
+  // delivers the impulse of Eq. 3.6 (w dz / 4 along V-bar).
+  const double dz = 3000.0;
+  const double a = 1000.0 * kPairAccel;
+  const Vec6 start = hohmann_lead_start(dz, 0.25 * kW * dz / a);
+  const FiniteBurnTransfer f = finite_burn_lambert(start, kS2.head<3>(), kW, kT / 2, a, {}, 0.1);
+  const double tau1 = f.departure.end_s, tau2 = f.arrival.end_s - f.arrival.start_s;
+  EXPECT_NEAR(f.departure.accel.x() * tau1, 0.25 * kW * dz, 1e-5);
+  EXPECT_NEAR(f.arrival.accel.x() * tau2, 0.25 * kW * dz, 1e-5);
+  EXPECT_LT(f.departure.accel.tail<2>().norm() * tau1, 1e-5);
+}
+
+TEST(RelativeLambertFiniteBurn, NotEnoughThrustThrows) {
+  // At a tenth of the pair the arcs would last longer than the transfer.
+  EXPECT_THROW(finite_burn_lambert(kS2, kS3.head<3>(), kW, kT / 2, 0.1 * kPlanAccel), RuntimeError);
+}
+
+TEST(RelativeLambertFiniteBurn, ClosedLoopWithThrustErrorsReachesTheTarget) {
+  // The closed-loop law on the CW plant, commands held over each 1 s period,
+  // saturated at the pair's acceleration; the plant delivers 5 % less thrust
+  // than commanded and 1 % of cross-axis thrust (a misaligned pair), which
+  // the re-solved arcs must absorb within the 20 % margin.
+  RelativeLambertGuidanceParams p;
+  const double dz = 3000.0;
+  const double tau_guess = 0.25 * kW * dz / kPlanAccel;
+  for (const auto& [start, target, ideal, name] :
+       {std::tuple{hohmann_lead_start(dz, tau_guess), kS2, 0.5 * kW * dz, "Hohmann leg to S2"},
+        std::tuple{kS2, kS3, 0.5 * kW * 2500.0, "radial boost S2-S3"}}) {
+    const FiniteBurnTransfer f =
+        finite_burn_lambert(start, target.head<3>(), kW, kT / 2, kPlanAccel);
+    Vec6 x = start;
+    double dv = 0.0, peak = 0.0;
+    const int periods = static_cast<int>(std::ceil(f.duration_s / p.period_s));
+    for (int k = 0; k < periods; ++k) {
+      const double t = k * p.period_s;
+      const Vec3 a = finite_burn_lambert_accel(x, target.head<3>(), kW, f, t, kPairAccel, p);
+      peak = std::max(peak, a.cwiseAbs().maxCoeff());
+      const Vec3 flown = 0.95 * a + 0.01 * Vec3(a.z(), 0.0, -a.x());
+      dv += flown.norm() * p.period_s;
+      x = cw_propagate(x, kW, p.period_s, flown);
+    }
+    const double miss = (x.head<3>() - target.head<3>()).norm();
+    std::printf("finite-burn closed loop, %s: %.3e m, %.3e m/s, dV %.4f m/s\n", name, miss,
+                x.tail<3>().norm(), dv);
+    EXPECT_LE(peak, kPairAccel) << name;
+    // Within a hold's tolerance (10 m, 1 cm/s) by far: the last period's
+    // velocity step leaves |dV| dt / 2 at most.
+    EXPECT_LT(miss, 0.5) << name;
+    EXPECT_LT(x.tail<3>().norm(), 2e-3) << name;
+    EXPECT_LT(dv, 1.1 * ideal) << name;
+  }
+}
+
 }  // namespace
 }  // namespace rvd
