@@ -121,8 +121,8 @@ void AttitudeLqr::integrate(const Quat& q_HB_in, double dt_s) {
   integral_ = integral_.cwiseMax(-integral_limit_).cwiseMin(integral_limit_);
 }
 
-Vec3 AttitudeLqr::torque(const Quat& q_HB_in, const Vec3& omega_BN_B,
-                         const Vec3& wheel_momentum_B) const {
+Vec3 AttitudeLqr::torque(const Quat& q_HB_in, const Vec3& omega_BN_B, const Vec3& wheel_momentum_B,
+                         const Vec3& reference_rate_B) const {
   // q and -q are the same attitude; take the one with a non-negative scalar
   // part so the error is the short way round (|e| = sin(theta/2) with
   // theta <= pi) and the law never unwinds a full turn.
@@ -134,6 +134,8 @@ Vec3 AttitudeLqr::torque(const Quat& q_HB_in, const Vec3& omega_BN_B,
   Vec6 x;
   x.head<3>() = q_HB.vec();
   x.tail<3>() = omega_BN_B - R_BH * w_o;  // omega_BH_B, Eq. 2.67
+  // Rate relative to a reference that itself turns (target pointing).
+  if (reference_rate_B != Vec3::Zero()) x.tail<3>() -= reference_rate_B;
 
   if (params_.law == AttitudeLaw::kPid) {
     // Eq. 2.64 per body axis on the quaternion error, with the same wheel

@@ -59,7 +59,13 @@ class AttitudeLqr {
   // reference is q_HB = identity (body axes on V-bar, H-bar, R-bar).
   // wheel_momentum_B lets the law cancel the gyroscopic coupling of the
   // wheels' stored momentum: torque = -K x + omega_BN_B x h_wheels.
-  Vec3 torque(const Quat& q_HB, const Vec3& omega_BN_B, const Vec3& wheel_momentum_B) const;
+  // reference_rate_B: the angular velocity of a moving reference relative to
+  // the Hill frame, body axes; it is taken off the rate error (rate
+  // feed-forward), so that a slewing reference is tracked without the lag
+  // 2 K_w / K_e times its rate the damping term would otherwise leave (about
+  // 280 s x rate in pitch with the nominal gains).
+  Vec3 torque(const Quat& q_HB, const Vec3& omega_BN_B, const Vec3& wheel_momentum_B,
+              const Vec3& reference_rate_B = Vec3::Zero()) const;
 
   // Advance the integral of the attitude error by dt (call once per control
   // period, before torque()). No effect without integral action.

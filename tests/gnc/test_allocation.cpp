@@ -292,6 +292,27 @@ TEST(Allocation, SmallestParasiticTorqueIsChosen) {
   }
 }
 
+TEST(Allocation, AllocationFollowsTheBodyAttitude) {
+  // The thrusters are fixed in the body: a Hill-frame force is rotated into
+  // the body before allocation (force_B = R_BH force_H, flight_software.cpp),
+  // and the pairs of every body axis then share it. Whatever the attitude
+  // (on LVLH, pitched 67 deg onto a target above V-bar, an arbitrary one),
+  // the mean force rotated back is the Hill demand and the torque is zero.
+  const ThrusterGeometry g = table_3_16();
+  const ThrusterAllocator alloc(g, kNominalCom);
+  const Vec3 force_H(0.9, -0.4, 1.3);  // N, below one pair (5 N) per axis
+  for (const Eigen::Quaterniond& q_HB :
+       {Eigen::Quaterniond::Identity(),
+        Eigen::Quaterniond(Eigen::AngleAxisd(67.0 * rvd::kDegToRad, Vec3::UnitY())),
+        Eigen::Quaterniond(Eigen::AngleAxisd(2.1, Vec3(0.3, -0.8, 0.5).normalized()))}) {
+    const Vec3 force_B = q_HB.conjugate() * force_H;
+    const OnTimes on = alloc.on_times(force_B, Vec3::Zero(), 1.0);
+    const auto [f_B, t_B] = wrench(g, kNominalCom, on);
+    EXPECT_LT((q_HB * f_B - force_H).norm(), 1e-12);
+    EXPECT_LT(t_B.norm(), 1e-12);
+  }
+}
+
 TEST(Allocation, NothingAlongAnAxisThrows) {
   ThrusterGeometry g = table_3_16();
   g.direction_B[1] = Vec3::UnitX();  // 2X turned round: one -X thruster left, no -X pair
