@@ -3,7 +3,10 @@
 # a timed CW transfer below V-bar, a forced straight-line approach along R-bar
 # (parallel to it, 50 m behind the target: the port faces -V-bar and the
 # approach corridor of 30 m must not be entered off its axis), a fly-around
-# onto V-bar at constant range and the V-bar final approach.
+# onto V-bar at constant range and the V-bar final approach. From the transfer
+# below V-bar to the end of the fly-around the attitude reference turns the
+# relative sensors' boresight onto the target (point_sensors): held on LVLH
+# they would lose it, and the filter navigation with them.
 # Units are SI unless a key says otherwise (_deg, _hz, _rpm).
 # Hill/LVLH frame of the target: x = V-bar, y = H-bar, z = R-bar (to Earth).
 # Values the thesis leaves open are chosen here; docs/scenario.md says why.
@@ -163,6 +166,7 @@ gnc:
         maneuver: cw_transfer
         to_H_m: [-50.0, 0.0, 120.0]
         waypoint: R1
+        point_sensors: true     # lidar and radio finder on the target (LOS up to 67 deg off V-bar)
         guidance: continuous_lambert
         duration_orbits: 0.5
         coast_s: 10.0
@@ -179,6 +183,7 @@ gnc:
         docking: false
         to_H_m: [-50.0, 0.0, 50.0]
         waypoint: R2
+        point_sensors: true
         position_tol_m: 1.0
         speed_tol_mps: 0.005
         approach:
@@ -199,6 +204,7 @@ gnc:
         maneuver: fly_around
         to_H_m: [-70.0, 0.0, 0.0]
         waypoint: F1
+        point_sensors: true
         guidance: continuous_lambert
         duration_orbits: 0.25
         coast_s: 10.0

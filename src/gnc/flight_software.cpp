@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "common/cw.h"
@@ -159,6 +160,7 @@ FlightSoftware::FlightSoftware(const GncParams& params)
                        " phases");
   }
   telemetry_.phase = 0;
+  for (const PlanPhase& ph : params.plan.phases) plan_points_sensors_ |= ph.point_sensors;
 }
 
 std::vector<GncEvent> FlightSoftware::take_events() {
@@ -181,10 +183,10 @@ void FlightSoftware::enter(Phase p, double t, const std::string& why) {
   transfer_end_s_ = t + ph.duration_orbits * period;
   transfer_target_ = stack(ph.target_H_m, Vec3::Zero());
   line_start_H_ = x_est_.head<3>();
-  braking_ = false;
-  lambert_started_ = false;
-  burn_left_dv_.setZero();
   lambert_accel_.setZero();
+  if (ph.law == GuidanceLaw::kRelativeLambert && ph.maneuver != Maneuver::kHold) {
+    plan_relative_lambert(t);
+  }
   // The tracking laws fly about a reference built now (Eq. 2.15-2.20); the
   // LQR gain is solved for the current orbital rate (the thesis' off-line
   // gain, once per leg).
@@ -220,6 +222,16 @@ void FlightSoftware::update_flight_manager(double t, const Vec6& x, const Vec6& 
       double travel = 0.0;
       if (vbar_travel(to, x[2] - to.target_H_m.z(), &travel)) {
         telemetry_.s1_x_m = to.target_H_m.x() - travel;
+        if (to.law == GuidanceLaw::kRelativeLambert) {
+          // The finite departure arc is centred on the impulse point: start
+          // it half its length early, that much drift (1.5 w z per second)
+          // before S1. Its length: the impulse w dz / 4 of Eq. 3.6 at the
+          // planned acceleration (the finite-burn loss makes the real arc a
+          // few per cent longer; the re-solved arcs absorb the difference).
+          const double a = plan.laws.relative_lambert.plan_accel_fraction * pair_accel();
+          const double tau1 = 0.25 * w_ * std::abs(x[2] - to.target_H_m.z()) / a;
+          telemetry_.s1_x_m -= 1.5 * w_ * x[2] * 0.5 * tau1;
+        }
         if (in_phase >= ph.min_duration_s && x[0] >= telemetry_.s1_x_m) {
           enter(next, t, "reached S1");
         }
@@ -234,8 +246,7 @@ void FlightSoftware::update_flight_manager(double t, const Vec6& x, const Vec6& 
     case Maneuver::kRadialBoost:
     case Maneuver::kFlyAround:
     case Maneuver::kCwTransfer: {
-      // The relative Lambert law flies its arrival impulse in the first
-      // guidance period after the transfer time (Eq. 2.38-2.40).
+      // The relative Lambert law's finite burns, re-solved every period.
       if (ph.law == GuidanceLaw::kRelativeLambert) update_relative_lambert(t, x);
       if (!has_next || t < transfer_end_s_) break;
       if (ph.law != GuidanceLaw::kRelativeLambert) {
@@ -280,46 +291,97 @@ double FlightSoftware::pair_accel() const {
   return 2.0 * params_.vehicle.thrusters.thrust_N / telemetry_.mass_est_kg;
 }
 
-void FlightSoftware::update_relative_lambert(double t, const Vec6& x) {
-  // The two impulses of Eq. 2.32-2.40 with a thruster pair: an impulse of the
-  // mission's size (0.7-0.8 m/s on 3000 kg) takes 1000-1300 s, a third of the
-  // transfer, so a law that re-solves and asks for the whole impulse every
-  // period chases its own stretched burn and diverges. Instead:
-  //  1. the departure impulse solved at the start of the leg is burnt open
-  //     loop, at the pair's thrust along its direction, until delivered;
-  //  2. then, coasting, the transfer is re-solved every period and the
-  //     (small) departure correction is flown;
-  //  3. the arrival impulse the current solution predicts is begun half its
-  //     burn time before the arrival, centred on it, and the law brakes to
-  //     rest until the phase ends.
+void FlightSoftware::plan_relative_lambert(double t) {
+  // The two impulses of Eq. 2.32-2.40 need 1000-1600 s each with one
+  // thruster pair (0.7-0.8 m/s at 6.7e-4 m/s^2), a third to a half of the
+  // half-orbit transfer: flown as stretched impulses the transfer misses by
+  // kilometres. They are planned instead as two constant-thrust arcs centred
+  // on the impulse times, at a fraction of the pair's thrust
+  // (finite_burn_lambert); the leg lasts the impulse separation plus half of
+  // each arc. In plane only: H-bar is held apart (guidance_accel).
   const RelativeLambertGuidanceParams& p = params_.plan.laws.relative_lambert;
-  const double a_max = pair_accel();
-  const double t_go = transfer_end_s_ - t;
+  const PlanPhase& ph = current();
+  Vec6 in_plane = x_guidance_;
+  in_plane[1] = 0.0;
+  in_plane[4] = 0.0;
+  Vec3 r_f = ph.target_H_m;
+  r_f.y() = 0.0;
+  const double separation = ph.duration_orbits * 2.0 * kPi / w_;
+  lambert_plan_ = finite_burn_lambert(in_plane, r_f, w_, separation,
+                                      p.plan_accel_fraction * pair_accel(), p.lambert);
+  lambert_stage_ = 0;
+  transfer_end_s_ = t + lambert_plan_.duration_s;
+  const double tau2 = lambert_plan_.arrival.end_s - lambert_plan_.arrival.start_s;
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "relative Lambert: finite burns of %.0f s and %.0f s, transfer %.0f s",
+                lambert_plan_.departure.end_s, tau2, lambert_plan_.duration_s);
+  event(buf);
+}
+
+void FlightSoftware::update_relative_lambert(double t, const Vec6& x) {
+  // Re-solved every period from the current estimate (in plane) with the
+  // time left (finite_burn_lambert_accel); the flight manager ends the leg
+  // once the arrival velocity is reached after the transfer time.
+  const RelativeLambertGuidanceParams& p = params_.plan.laws.relative_lambert;
+  const double t_leg = t - phase_start_s_;
+  const int stage = t_leg < lambert_plan_.departure.end_s   ? 0
+                    : t_leg < lambert_plan_.arrival.start_s ? 1
+                                                            : 2;
+  if (stage != lambert_stage_) {
+    event(stage == 1 ? "relative Lambert: departure burn ended, coasting"
+                     : "relative Lambert: arrival burn started");
+    lambert_stage_ = stage;
+  }
   Vec6 in_plane = x;
   in_plane[1] = 0.0;  // H-bar: see guidance_accel
   in_plane[4] = 0.0;
   Vec3 r_f = current().target_H_m;
   r_f.y() = 0.0;
-  auto solve = [&]() { return relative_lambert(in_plane, r_f, w_, t_go, p.lambert); };
-  if (!lambert_started_) {
-    lambert_started_ = true;
-    burn_left_dv_ = solve().departure_dv;
+  lambert_accel_ =
+      finite_burn_lambert_accel(in_plane, r_f, w_, lambert_plan_, t_leg, pair_accel(), p);
+}
+
+void FlightSoftware::update_pointing_reference(const NavSolution& nav) {
+  // The lidar (20 deg half-cone) and the radio finder (30 deg) look along
+  // body +x. Held on the Hill frame, they lose the target wherever its line
+  // of sight leaves V-bar by more than that: below V-bar on the R-bar line
+  // (67 deg at 130 m) and during a fly-around. In the phases that ask for
+  // it, the reference is the smallest rotation taking the boresight onto the
+  // line of sight estimated by navigation (never the truth): the target seen
+  // from the sensor, -r_CT_H minus the sensor's lever arm from the centre of
+  // mass. Elsewhere it returns to the Hill frame. Translation is unaffected:
+  // the guidance force is rotated into the body with the estimated attitude
+  // before allocation, whatever the attitude.
+  const RangeBearingSensorModel& lidar = params_.navigation.filter.lidar;
+  const AttitudeReferenceParams& ref = params_.attitude_reference;
+  Quat desired = Quat::Identity();
+  const bool pointing = current().point_sensors;
+  point_rate_.setZero();
+  if (pointing && !nav.valid) return;  // no line of sight to point at: hold the reference
+  if (pointing) {
+    const Vec3 boresight_B = lidar.q_SB.conjugate() * Vec3::UnitX();
+    const Vec3 lever_H = q_HB_est_ * (lidar.position_BG_m - params_.vehicle.com_BG_m);
+    const Vec3 los_H = -x_est_.head<3>() - lever_H;
+    if (los_H.norm() < 1.0) return;  // too close for a meaningful direction
+    // With the boresight along +x this is a pitch (rotation about H-bar)
+    // for a line of sight in the orbit plane.
+    desired = Quat::FromTwoVectors(boresight_B, los_H);
   }
-  Vec3 dv = Vec3::Zero();
-  if (!braking_ && burn_left_dv_.cwiseAbs().maxCoeff() > 0.0) {
-    const double scale = std::min(1.0, a_max * p.period_s / burn_left_dv_.cwiseAbs().maxCoeff());
-    dv = scale * burn_left_dv_;
-    burn_left_dv_ = scale < 1.0 ? Vec3(burn_left_dv_ - dv) : Vec3::Zero();
-  } else if (!braking_ && t_go > p.min_t_go_s) {
-    const RelativeLambertSolution sol = solve();
-    const double burn_s = sol.arrival_dv.cwiseAbs().maxCoeff() / a_max;
-    braking_ = t_go <= 0.5 * burn_s;
-    dv = sol.departure_dv;
-  } else {
-    braking_ = true;
-  }
-  if (braking_) dv = -x.tail<3>();  // the arrival impulse, to rest
-  lambert_accel_ = dv / p.period_s;
+  // Move towards the desired reference along the great circle between them
+  // (the relative rotation's axis): first-order, capped at the rate limit.
+  Quat step = q_H_point_.conjugate() * desired;
+  if (step.w() < 0.0) step.coeffs() *= -1.0;
+  const Vec3 phi = rotation_vector(step);
+  const double angle = phi.norm();
+  if (angle <= 0.0) return;
+  const double dt = params_.control_period_s;
+  const double move = std::min(angle * std::min(1.0, dt / ref.pointing_time_constant_s),
+                               ref.pointing_max_rate_deg_s * kDegToRad * dt);
+  q_H_point_ = (q_H_point_ * quat_from_rotation_vector(phi * (move / angle))).normalized();
+  // The step is a rotation in the reference's own axes: its rate, fed
+  // forward to the attitude law.
+  point_rate_ = phi * (move / angle) / dt;
 }
 
 Vec3 FlightSoftware::guidance_accel(double t, const Vec6& x, const Vec6& x_hill) const {
@@ -467,9 +529,16 @@ CommandFrame FlightSoftware::step(const SensorFrame& frame) {
       telemetry_.aligned_on_target = true;
     }
     telemetry_.q_HR = quat_from_rotation_vector(reference_rotation_H_);
+    Vec3 reference_rate_R = Vec3::Zero();
+    if (plan_points_sensors_) {
+      update_pointing_reference(nav);
+      reference_rate_R = telemetry_.q_HR.conjugate() * point_rate_;
+      telemetry_.q_HR = (q_H_point_ * telemetry_.q_HR).normalized();
+    }
     const Quat q_RB = telemetry_.q_HR.conjugate() * q_HB_est_;
     attitude_.integrate(q_RB, params_.control_period_s);
-    telemetry_.torque_cmd_B = attitude_.torque(q_RB, omega_est_, wheel_momentum_B);
+    telemetry_.torque_cmd_B =
+        attitude_.torque(q_RB, omega_est_, wheel_momentum_B, q_RB.conjugate() * reference_rate_R);
     // The mean torque the thrusters make this cycle is known from the
     // on-times; the wheels make the rest (Eq. 3.40: the body feels -tau).
     Vec3 thruster_torque_B = Vec3::Zero();

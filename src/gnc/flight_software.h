@@ -79,6 +79,10 @@ struct PlanPhase {
   // the axis from the start to target_H_m, ending at rest there.
   bool docking = false;
   StraightLineParams approach;
+  // Attitude reference in this phase: the Hill frame, or (true) the
+  // relative sensors' boresight turned onto the target (a leg's setting
+  // applies to its hold too).
+  bool point_sensors = false;
 };
 
 // Tunings of the laws (shared by all the legs that use them).
@@ -151,6 +155,13 @@ struct AttitudeReferenceParams {
   // ... used inside this range only: the camera's attitude bias shrinks
   // linearly from 0.5 deg at 30 m to 0.02 deg at 0.5 m.
   double max_range_m = 10.0;
+  // Target pointing (phases with point_sensors): the reference is the
+  // smallest rotation from the Hill frame that puts the lidar's boresight on
+  // the estimated line of sight to the target. The reference approaches it
+  // with this time constant, never faster than the rate limit, so entering
+  // and leaving a pointing phase is a gentle slew, not a step.
+  double pointing_time_constant_s = 60.0;
+  double pointing_max_rate_deg_s = 0.1;
 };
 
 // Coordinates the transfers and holds are guided in (docs/gnc.md).
@@ -211,6 +222,7 @@ class FlightSoftware {
   Vec3 guidance_accel(double t, const Vec6& x, const Vec6& x_hill) const;
   void enter(Phase p, double t, const std::string& why);
   double pair_accel() const;
+  void plan_relative_lambert(double t);
   void update_relative_lambert(double t, const Vec6& x);
   const PlanPhase& current() const { return params_.plan.phases[telemetry_.phase]; }
   void event(const std::string& text);
@@ -233,9 +245,8 @@ class FlightSoftware {
   std::optional<LqrGuidance> lqr_;     // LQR guidance: gain for the current orbital rate
   Vec6 x_guidance_ = Vec6::Zero();     // the state of the current cycle, guidance coordinates
   Vec3 line_start_H_ = Vec3::Zero();   // straight lines to a point: where the line starts
-  bool braking_ = false;               // relative Lambert: flying the arrival impulse
-  bool lambert_started_ = false;       // relative Lambert: departure impulse solved
-  Vec3 burn_left_dv_ = Vec3::Zero();   // relative Lambert: departure impulse still to burn
+  FiniteBurnTransfer lambert_plan_;    // relative Lambert: the finite-burn arcs of the leg
+  int lambert_stage_ = 0;              // relative Lambert: 0 departure, 1 coast, 2 arrival arc
   Vec3 lambert_accel_ = Vec3::Zero();  // relative Lambert: this cycle's command
   Navigation navigation_;
   Vec3 last_force_B_ = Vec3::Zero();  // thrust the last valve command makes, body axes
@@ -246,6 +257,10 @@ class FlightSoftware {
   std::array<double, kMaxWheels> wheel_cmd_{};
   bool unloading_ = false;
   Vec3 reference_rotation_H_ = Vec3::Zero();  // filtered target attitude, rotation vector
+  bool plan_points_sensors_ = false;          // some phase has point_sensors
+  Quat q_H_point_ = Quat::Identity();         // target-pointing part of the reference
+  Vec3 point_rate_ = Vec3::Zero();            // its rate relative to the Hill frame, its own axes
+  void update_pointing_reference(const NavSolution& nav);
 };
 
 }  // namespace rvd

@@ -472,6 +472,12 @@ void read_laws(const ConfigNode& plan, double guidance_period_s, PlanLawParams& 
   if (const auto r = laws->optional_child("relative_lambert")) {
     l.relative_lambert.min_t_go_s =
         r->number("min_t_go_s", l.relative_lambert.min_t_go_s, Range::non_negative());
+    l.relative_lambert.plan_accel_fraction =
+        r->number("plan_accel_fraction", l.relative_lambert.plan_accel_fraction,
+                  Range{0.0, 1.0, false, true});
+    l.relative_lambert.correction_deadband_mps =
+        r->number("correction_deadband_mps", l.relative_lambert.correction_deadband_mps,
+                  Range::non_negative());
   }
 }
 
@@ -535,6 +541,11 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s) {
         }
       }
     }
+    ph.point_sensors = leg.boolean("point_sensors", false);
+    if (ph.point_sensors && ph.docking) {
+      leg.fail("point_sensors",
+               "a docking line holds the Hill frame (or the target's axes from the camera)");
+    }
     const std::string name = ph.name;
     const Vec3 end = ph.target_H_m;
     p.phases.push_back(ph);
@@ -553,6 +564,7 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s) {
       if (h.hold_max_s < h.hold_min_s) hold->fail("max_s", "must be >= min_s");
       h.position_tol_m = hold->number("position_tol_m", Range::positive());
       h.speed_tol_mps = hold->number("speed_tol_mps", Range::positive());
+      h.point_sensors = ph.point_sensors;  // the hold keeps its leg's attitude reference
       p.phases.push_back(h);
     }
   }
@@ -745,6 +757,11 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
         ref->number("time_constant_s", g.attitude_reference.time_constant_s, Range::positive());
     g.attitude_reference.max_range_m =
         ref->number("max_range_m", g.attitude_reference.max_range_m, Range::positive());
+    g.attitude_reference.pointing_time_constant_s =
+        ref->number("pointing_time_constant_s", g.attitude_reference.pointing_time_constant_s,
+                    Range::positive());
+    g.attitude_reference.pointing_max_rate_deg_s = ref->number(
+        "pointing_max_rate_deg_s", g.attitude_reference.pointing_max_rate_deg_s, Range::positive());
   }
 
   const ConfigNode desat = gnc.child("desaturation");

@@ -2,6 +2,7 @@
 // one process, from the scenario files shipped in config/.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -509,6 +510,50 @@ TEST(PlanLaws, RbarFlyAroundPlanDocksInTheIdealCase) {
   const PhaseRecord& fly = r.phases[9];
   EXPECT_EQ(fly.name, "fly_around");
   EXPECT_LT((fly.end_r_CT_H_m - Vec3(-70, 0, 0)).norm(), 2.0);
+}
+
+TEST(PlanLaws, RelativeLambertFiniteBurnsDockTheIdealNominal) {
+  // rvdsim compare config/nominal.yaml --laws relative_lambert --errors off:
+  // nonlinear truth and environment, ideal navigation, error-free actuators
+  // and sensors; the raise and the radial transfer flown as two finite-burn
+  // arcs each (Hohmann leg, radial boost), planned at 80 % of one thruster
+  // pair and re-solved every period.
+  const Scenario plain = load_scenario(kNominal, {});
+  std::vector<std::string> o = ideal_overrides();
+  for (const std::string& l : law_overrides(plain, "relative_lambert")) o.push_back(l);
+  const Scenario s = load_scenario(kNominal, o);
+  const RunResult r = run_mission(s, {});
+  std::printf("relative Lambert, ideal nominal: %s, %.3f kg, dV %.4f m/s, closing %.4f m/s\n",
+              r.end_reason.c_str(), r.propellant_kg, r.delta_v_mps,
+              r.contact.happened ? r.contact.at.closing_speed_mps : 0.0);
+  EXPECT_TRUE(r.docked) << r.end_reason;
+  // The two-impulse plan (Eq. 3.6 + 3.10: 1.663 + 1.386 m/s) plus the
+  // holds and the final approach of the continuous plan; finite-burn losses
+  // and the holds after arcs that end on the waypoint cost a few per cent.
+  EXPECT_LT(r.propellant_kg, 1.1 * kPlanPropellantKg);
+  for (const char* leg : {"orbit_raising", "radial_transfer"}) {
+    const PhaseRecord* p = find_phase(r, leg);
+    ASSERT_NE(p, nullptr) << leg;
+    const Vec3 waypoint =
+        std::string(leg) == "orbit_raising" ? Vec3(-3000, 0, 0) : Vec3(-500, 0, 0);
+    EXPECT_LT((p->end_r_CT_H_m - waypoint).norm(), 10.0) << leg;  // inside the hold tolerance
+  }
+}
+
+TEST(PlanLaws, RbarFlyAroundDocksOnTheFiltersWithTargetPointing) {
+  // config/rbar_flyaround.yaml as shipped: nonlinear truth, every error,
+  // filter navigation. Below V-bar and in the fly-around the target is up to
+  // 67 deg off V-bar; the attitude reference turns the lidar and radio
+  // finder onto it (point_sensors), so the relative filter keeps its
+  // measurements and the plan docks.
+  const Scenario s =
+      load_scenario(std::string(RVDSIM_SOURCE_DIR) + "/config/rbar_flyaround.yaml", {});
+  ASSERT_EQ(s.gnc.navigation.mode, NavigationMode::kFilter);
+  const RunResult r = run_mission(s, {});
+  std::printf("R-bar fly-around, filter navigation: %s, %.3f kg, closing %.4f m/s\n",
+              r.end_reason.c_str(), r.propellant_kg,
+              r.contact.happened ? r.contact.at.closing_speed_mps : 0.0);
+  EXPECT_TRUE(r.docked) << r.end_reason;
 }
 
 TEST(PlanLaws, AttitudeLawIsSelectable) {
