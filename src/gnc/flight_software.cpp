@@ -226,8 +226,8 @@ void FlightSoftware::update_flight_manager(double t, const Vec6& x, const Vec6& 
           // The finite departure arc is centred on the impulse point: start
           // it half its length early, that much drift (1.5 w z per second)
           // before S1. Its length: the impulse w dz / 4 of Eq. 3.6 at the
-          // planned acceleration (the finite-burn loss makes the real arc a
-          // few per cent longer; the re-solved arcs absorb the difference).
+          // planned acceleration (on this leg the solved arc has that length
+          // in the CW model; the re-solved arcs absorb any difference).
           const double a = plan.laws.relative_lambert.plan_accel_fraction * pair_accel();
           const double tau1 = 0.25 * w_ * std::abs(x[2] - to.target_H_m.z()) / a;
           telemetry_.s1_x_m -= 1.5 * w_ * x[2] * 0.5 * tau1;

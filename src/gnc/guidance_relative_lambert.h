@@ -81,8 +81,8 @@ void solve_two_arcs(const Vec6& state, const Vec6& target, double w, BurnArc& a,
 // Finite-burn transfer from `state` to target_position (velocity of
 // params.arrival) whose impulses are transfer_time_s apart: arc lengths
 // tau_i are iterated until the largest Hill component of each arc's
-// acceleration is plan_accel_mps2 (an arc's delta-V grows with its length,
-// the finite-burn loss, so tau_i = |dV_i| / a is the first guess only), with
+// acceleration is plan_accel_mps2 (an arc's delta-V may differ from its
+// impulse, so tau_i = |dV_i| / a is the first guess only), with
 // tau_i >= min_burn_s. The transfer lasts transfer_time_s + (tau_1 + tau_2)/2.
 // Throws RuntimeError if the arcs would overlap (not enough thrust for this
 // transfer time) or the iteration does not settle.
