@@ -6,6 +6,7 @@
 // run folders and the aggregate.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -28,14 +29,17 @@ void BM_CampaignThroughput(benchmark::State& state) {
   options.force = true;
   options.progress = false;
   std::int64_t runs = 0;
+  double wall_s = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     const rvd::CampaignOutcome outcome = rvd::run_campaign(campaign, options);
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     runs += outcome.ran;
     benchmark::DoNotOptimize(outcome.failed);
   }
   std::filesystem::remove_all(folder);
-  state.counters["runs_per_hour"] =
-      benchmark::Counter(static_cast<double>(runs) * 3600.0, benchmark::Counter::kIsRate);
+  // A plain number (not a rate, which the library would print per second).
+  state.counters["runs_per_hour"] = static_cast<double>(runs) * 3600.0 / wall_s;
 }
 BENCHMARK(BM_CampaignThroughput)
     ->Arg(1)
