@@ -16,9 +16,9 @@ class Rng {
   explicit Rng(std::uint64_t seed);
 
   std::uint64_t next_u64();
-  double uniform();                       // [0, 1)
-  double uniform(double lo, double hi);   // [lo, hi)
-  double normal();                        // N(0, 1)
+  double uniform();                      // [0, 1)
+  double uniform(double lo, double hi);  // [lo, hi)
+  double normal();                       // N(0, 1)
   double normal(double mean, double sigma);
 
  private:

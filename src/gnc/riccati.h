@@ -8,9 +8,9 @@
 namespace rvd {
 
 struct RiccatiSolution {
-  Eigen::MatrixXd P;  // stabilising solution, symmetric
-  Eigen::MatrixXd K;  // optimal gain, u = -K x
-  double rcond = 0.0; // SLICOT's reciprocal condition estimate
+  Eigen::MatrixXd P;   // stabilising solution, symmetric
+  Eigen::MatrixXd K;   // optimal gain, u = -K x
+  double rcond = 0.0;  // SLICOT's reciprocal condition estimate
 };
 
 // Throws RuntimeError with SLICOT's INFO code if no stabilising solution exists

@@ -14,7 +14,7 @@ namespace rvd {
 
 struct ReactionWheelParams {
   std::array<Vec3, kWheelCount> axis_B{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
-  double inertia_kgm2 = 0.2;        // spin-axis inertia of one wheel
+  double inertia_kgm2 = 0.2;  // spin-axis inertia of one wheel
   double max_torque_Nm = 0.2;
   double max_speed_rad_s = 600.0;
 };
