@@ -17,6 +17,16 @@ namespace {
 
 const std::string kNominal = std::string(RVDSIM_SOURCE_DIR) + "/config/nominal.yaml";
 
+// Every contact condition against its limit (the run's own envelope).
+void expect_inside_envelope(const PortRelative& c, const DockingEnvelope& e) {
+  EXPECT_LE(c.lateral_m, e.max_lateral_misalignment_m);
+  EXPECT_LE(c.lateral_speed_mps, e.max_lateral_speed_mps);
+  EXPECT_GE(c.closing_speed_mps, e.min_closing_speed_mps);
+  EXPECT_LE(c.closing_speed_mps, e.max_closing_speed_mps);
+  EXPECT_LE(c.angular_misalignment_deg, e.max_angular_misalignment_deg);
+  EXPECT_LE(c.angular_rate_deg_s, e.max_angular_rate_deg_s);
+}
+
 // The thesis-comparable case on top of the nominal scenario: CW truth, no
 // environment or actuator errors, no delay, the target held on LVLH, guidance
 // in the plain Hill frame, ideal navigation.
@@ -82,14 +92,8 @@ TEST_F(NominalMission, DocksInsideTheEnvelope) {
   EXPECT_TRUE(r.docked) << r.end_reason;
   EXPECT_EQ(r.end_reason, "contact");
   ASSERT_TRUE(r.contact.happened);
-  const DockingEnvelope& e = scenario_->envelope;
+  expect_inside_envelope(r.contact.at, scenario_->envelope);
   const PortRelative& c = r.contact.at;
-  EXPECT_LE(c.lateral_m, e.max_lateral_misalignment_m);
-  EXPECT_LE(c.lateral_speed_mps, e.max_lateral_speed_mps);
-  EXPECT_GE(c.closing_speed_mps, e.min_closing_speed_mps);
-  EXPECT_LE(c.closing_speed_mps, e.max_closing_speed_mps);
-  EXPECT_LE(c.angular_misalignment_deg, e.max_angular_misalignment_deg);
-  EXPECT_LE(c.angular_rate_deg_s, e.max_angular_rate_deg_s);
   // The profile ends at 0.03 m/s: contact must happen at that speed.
   EXPECT_NEAR(c.closing_speed_mps, 0.03, 0.003);
 }
@@ -597,14 +601,8 @@ void expect_docked(const ApproachRun& run, double max_final_dv_mps) {
   const RunResult& r = run.result;
   ASSERT_TRUE(r.docked) << r.end_reason;
   ASSERT_TRUE(r.contact.happened);
-  const DockingEnvelope& e = run.scenario.envelope;
+  expect_inside_envelope(r.contact.at, run.scenario.envelope);
   const PortRelative& c = r.contact.at;
-  EXPECT_LE(c.lateral_m, e.max_lateral_misalignment_m);
-  EXPECT_LE(c.lateral_speed_mps, e.max_lateral_speed_mps);
-  EXPECT_GE(c.closing_speed_mps, e.min_closing_speed_mps);
-  EXPECT_LE(c.closing_speed_mps, e.max_closing_speed_mps);
-  EXPECT_LE(c.angular_misalignment_deg, e.max_angular_misalignment_deg);
-  EXPECT_LE(c.angular_rate_deg_s, e.max_angular_rate_deg_s);
   EXPECT_NEAR(c.closing_speed_mps, 0.03, 0.005);
   const PhaseRecord* fa = find_phase(r, "final_approach");
   ASSERT_NE(fa, nullptr);
