@@ -43,7 +43,9 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rvdsim_link_" + name);
+  // One folder per test: ctest runs the tests of this file side by side.
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const auto dir = std::filesystem::temp_directory_path() / ("rvdsim_link_" + name + "_" + test);
   std::filesystem::remove_all(dir);
   return dir;
 }
