@@ -8,6 +8,7 @@
 #include "common/cw.h"
 #include "common/error.h"
 #include "common/rotation.h"
+#include "gnc/coast_prediction.h"
 #include "gnc/curvilinear.h"
 
 namespace rvd {
@@ -195,8 +196,10 @@ void FlightSoftware::enter(Phase p, double t, const std::string& why) {
   }
   // The tracking laws fly about a reference built now (Eq. 2.15-2.20); the
   // LQR gain is solved for the current orbital rate (the thesis' off-line
-  // gain, once per leg).
-  if (ph.law == GuidanceLaw::kModifiedZemZev || ph.law == GuidanceLaw::kLqr) {
+  // gain, once per leg). The Lambert-type law in pieces keeps its design
+  // thrust (Eq. 3.8 / 3.14) from the same reference.
+  if (ph.law == GuidanceLaw::kModifiedZemZev || ph.law == GuidanceLaw::kLqr ||
+      ph.law == GuidanceLaw::kContinuousLambert) {
     reference_ = reference_for(ph, x_guidance_, w_);
   }
   if (ph.law == GuidanceLaw::kLqr) lqr_.emplace(w_, plan.laws.lqr);
@@ -418,6 +421,19 @@ void FlightSoftware::update_pointing_reference(const NavSolution& nav) {
   point_rate_ = phi * (move / angle) / dt;
 }
 
+Vec6 FlightSoftware::orbit_coast_end(double t, double t_go, const Vec6& x_hill) const {
+  const NavSolution& nav = telemetry_.nav;
+  const EarthGravity& gravity = params_.navigation.filter.orbit.gravity;
+  // The target's estimate is that of the last frame rebuild (at most one
+  // filter period old): brought to now, then both coast to the leg's end.
+  const Vec6 rv_T = coast_inertial(nav.rv_TN_N, t - nav.target_time_s, gravity, kCoastStepS);
+  const Vec6 end_H = predict_coast_relative(rv_T, x_hill, t_go, gravity, kCoastStepS);
+  if (params_.guidance_frame != GuidanceFrame::kCurvilinear) return end_H;
+  // The same radius as the state's own conversion: target, state and coast
+  // in one set of coordinates.
+  return curvilinear_from_rectilinear(end_H, std::cbrt(params_.mu_m3_s2 / (w_ * w_)));
+}
+
 Vec3 FlightSoftware::guidance_accel(double t, const Vec6& x, const Vec6& x_hill) const {
   const MissionPlan& plan = params_.plan;
   const PlanLawParams& laws = plan.laws;
@@ -461,8 +477,15 @@ Vec3 FlightSoftware::guidance_accel(double t, const Vec6& x, const Vec6& x_hill)
       if (hold) return continuous_lambert_accel(x, transfer_target_, w_, laws.hold_horizon_s);
       const double t_go = transfer_end_s_ - t;
       if (t_go <= ph.coast_s) return Vec3::Zero();
-      return continuous_lambert_accel(x, transfer_target_, w_, t_go, laws.lambert_segments,
-                                      laws.hold_horizon_s);
+      const int segments = ph.lambert_segments > 0 ? ph.lambert_segments : laws.lambert_segments;
+      const NavSolution& nav = telemetry_.nav;
+      if (laws.coast_prediction == CoastPrediction::kOrbit && nav.target_inertial_valid) {
+        return continuous_lambert_accel_from_coast(x, orbit_coast_end(t, t_go, x_hill),
+                                                   transfer_target_, w_, t_go, segments,
+                                                   laws.hold_horizon_s, reference_.gamma);
+      }
+      return continuous_lambert_accel(x, transfer_target_, w_, t_go, segments, laws.hold_horizon_s,
+                                      reference_.gamma);
     }
     case GuidanceLaw::kModifiedZemZev:
       return modified_zem_zev_accel(x, reference_, w_, t_leg, laws.zemzev);

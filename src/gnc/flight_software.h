@@ -70,6 +70,9 @@ struct PlanPhase {
   // half an orbit); stop guiding this long before the end (continuous laws).
   double duration_orbits = 1.0;
   double coast_s = 0.0;
+  // Continuous Lambert-type pieces for this leg (0: the plan's
+  // lambert_segments): 1 least squares, 2 exact halves, more: least energy.
+  int lambert_segments = 0;
   // Free drift: at least this long; a drift followed by a tangential or
   // Hohmann transfer ends where that transfer must start (S1, recomputed every
   // cycle from the current altitude), any other drift after min_duration_s.
@@ -92,8 +95,15 @@ struct PlanPhase {
 };
 
 // Tunings of the laws (shared by all the legs that use them).
+// How the continuous Lambert-type transfers predict the coast to the leg's
+// end: the CW model (the thesis), or both vehicles on their estimated orbits
+// (gnc/coast_prediction.h; needs the filter navigation's inertial states,
+// CW otherwise).
+enum class CoastPrediction { kCw, kOrbit };
+
 struct PlanLawParams {
-  int lambert_segments = 1;       // continuous Lambert: 1 thesis least squares; 2 two halves
+  int lambert_segments = 1;  // continuous Lambert: 1 thesis least squares; 2 two halves
+  CoastPrediction coast_prediction = CoastPrediction::kCw;
   double hold_horizon_s = 400.0;  // rolling horizon of the Lambert-type hold (and of H-bar)
   ModifiedZemZevParams zemzev;
   LqrGuidanceParams lqr;
@@ -226,6 +236,12 @@ class FlightSoftware {
   std::vector<GncEvent> take_events();
 
  private:
+  // Where the estimated state coasts to in t_go on the estimated orbits, in
+  // the guidance coordinates (CoastPrediction::kOrbit).
+  Vec6 orbit_coast_end(double t, double t_go, const Vec6& x_hill) const;
+  // RK4 step of that coast: the relative end state is within 4 mm of a 1 s
+  // step over one orbit at 30 km (test_coast_prediction.cpp).
+  static constexpr double kCoastStepS = 30.0;
   // x: state in the guidance coordinates; x_hill: the rectilinear estimate.
   void update_flight_manager(double t, const Vec6& x, const Vec6& x_hill);
   Vec3 guidance_accel(double t, const Vec6& x, const Vec6& x_hill) const;

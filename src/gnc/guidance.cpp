@@ -11,9 +11,9 @@ namespace rvd {
 namespace {
 
 // Weighted least-squares constant acceleration over t_go (the thesis'
-// pseudo-inverse, Eq. 2.54-2.55, with velocity rows weighted by t_go).
-Vec3 single_segment(const Vec6& x, const Vec6& target, double w, double t_go) {
-  const Vec6 residual = target - cw_transition(w, t_go) * x;
+// pseudo-inverse, Eq. 2.54-2.55, with velocity rows weighted by t_go) that
+// cancels `residual` = target - coast end state.
+Vec3 least_squares_accel(const Vec6& residual, double w, double t_go) {
   Vec6 weight;
   weight << 1.0, 1.0, 1.0, t_go, t_go, t_go;
   const Eigen::Matrix<double, 6, 3> gamma = weight.asDiagonal() * cw_step_response(w, t_go);
@@ -22,18 +22,78 @@ Vec3 single_segment(const Vec6& x, const Vec6& target, double w, double t_go) {
   return gamma.colPivHouseholderQr().solve(rhs);
 }
 
+Vec3 single_segment(const Vec6& x, const Vec6& target, double w, double t_go) {
+  return least_squares_accel(target - cw_transition(w, t_go) * x, w, t_go);
+}
+
+double rolling_out_of_plane(const Vec6& x, const Vec6& target, double w, double t_go,
+                            double out_of_plane_horizon_s) {
+  // Out of plane the CW motion is a pure oscillation: a constant H-bar
+  // acceleration held for a whole orbit moves nothing, so any constant-thrust
+  // solution over t_go near one period is singular. H-bar is instead held on
+  // its target with the least-squares law over a short rolling horizon.
+  const double h = std::min(t_go, out_of_plane_horizon_s);
+  return single_segment(x, target, w, h).y();
+}
+
+Vec3 min_energy_segments(const Vec6& x, const Vec6& residual, const Vec6& target, double w,
+                         double t_go, int segments, double out_of_plane_horizon_s,
+                         const Vec3& design) {
+  // In plane: `segments` equal pieces of constant (x, z) acceleration, 2N
+  // unknowns for the four end conditions; of all the profiles that meet them,
+  // the one closest to the leg's design thrust g (constant) in the sense of
+  // sum |u_k - g|^2: u = g + M' (M M')^-1 (r - M g). The correction puts the
+  // effort where it is most effective, e.g. an unplanned in-plane oscillation
+  // is removed mostly by V-bar thrust, which changes it twice as much per m/s
+  // as R-bar thrust; the design itself is kept (a radial transfer stays
+  // radial). With g = 0 it is the least-energy profile.
+  const int rows[4] = {0, 2, 3, 5};
+  Eigen::Matrix<double, 4, Eigen::Dynamic> m(4, 2 * segments);
+  for (int k = 0; k < segments; ++k) {
+    const Eigen::Matrix<double, 6, 3> piece =
+        cw_pulse_response(w, t_go, t_go * k / segments, t_go * (k + 1) / segments);
+    for (int i = 0; i < 4; ++i) {
+      m(i, 2 * k) = piece(rows[i], 0);
+      m(i, 2 * k + 1) = piece(rows[i], 2);
+    }
+  }
+  Eigen::VectorXd u_design(2 * segments);
+  for (int k = 0; k < segments; ++k) u_design.segment<2>(2 * k) << design.x(), design.z();
+  Eigen::Vector4d r;
+  for (int i = 0; i < 4; ++i) r[i] = residual[rows[i]];
+  r -= m * u_design;
+  const Eigen::Matrix4d mmt = m * m.transpose();
+  const Eigen::Vector4d lambda = mmt.ldlt().solve(r);
+  const double ux = design.x() + m.col(0).dot(lambda);
+  const double uz = design.z() + m.col(1).dot(lambda);
+  return Vec3(ux, rolling_out_of_plane(x, target, w, t_go, out_of_plane_horizon_s), uz);
+}
+
 }  // namespace
 
 Vec3 continuous_lambert_accel(const Vec6& x, const Vec6& target, double w, double t_go,
-                              int segments, double out_of_plane_horizon_s) {
+                              int segments, double out_of_plane_horizon_s,
+                              const Vec3& design_accel) {
   if (!(t_go > 0.0)) return Vec3::Zero();
-  if (segments != 2) return single_segment(x, target, w, t_go);
+  return continuous_lambert_accel_from_coast(x, cw_transition(w, t_go) * x, target, w, t_go,
+                                             segments, out_of_plane_horizon_s, design_accel);
+}
+
+Vec3 continuous_lambert_accel_from_coast(const Vec6& x, const Vec6& coast_end, const Vec6& target,
+                                         double w, double t_go, int segments,
+                                         double out_of_plane_horizon_s, const Vec3& design_accel) {
+  if (!(t_go > 0.0)) return Vec3::Zero();
+  const Vec6 residual = target - coast_end;
+  if (segments == 1) return least_squares_accel(residual, w, t_go);
+  if (segments > 2) {
+    return min_energy_segments(x, residual, target, w, t_go, segments, out_of_plane_horizon_s,
+                               design_accel);
+  }
 
   // In plane (x, z, x', z'): two constant halves, [0, t_go/2] and
   // [t_go/2, t_go], give four unknowns for four conditions, solved exactly;
   // only the first half is flown before the law is evaluated again.
   const double mid = 0.5 * t_go;
-  const Vec6 residual = target - cw_transition(w, t_go) * x;
   const Eigen::Matrix<double, 6, 3> first = cw_pulse_response(w, t_go, 0.0, mid);
   const Eigen::Matrix<double, 6, 3> second = cw_pulse_response(w, t_go, mid, t_go);
   const int rows[4] = {0, 2, 3, 5};
@@ -44,14 +104,7 @@ Vec3 continuous_lambert_accel(const Vec6& x, const Vec6& target, double w, doubl
     r[i] = residual[rows[i]];
   }
   const Eigen::Vector4d u = m.colPivHouseholderQr().solve(r);
-
-  // Out of plane the CW motion is a pure oscillation: a constant H-bar
-  // acceleration held for a whole orbit moves nothing, so any constant-thrust
-  // solution over t_go near one period is singular. H-bar is instead held on
-  // its target with the least-squares law over a short rolling horizon.
-  const double h = std::min(t_go, out_of_plane_horizon_s);
-  const double ay = single_segment(x, target, w, h).y();
-  return Vec3(u[0], ay, u[1]);
+  return Vec3(u[0], rolling_out_of_plane(x, target, w, t_go, out_of_plane_horizon_s), u[1]);
 }
 
 double straight_line_speed(double d, const StraightLineParams& p) {

@@ -19,8 +19,24 @@ namespace rvd {
 // and solves the four in-plane conditions exactly, returning the first half's
 // acceleration; H-bar is then held by the least-squares law over a rolling
 // horizon of out_of_plane_horizon_s (see docs/gnc.md).
+// segments = N > 2 splits it in N equal pieces and, of the profiles that meet
+// the four in-plane conditions, takes the one closest to the constant
+// design_accel (least sum of |u_k - design|^2; design 0: least energy), and
+// returns its first piece; H-bar as above (docs/gnc.md).
 Vec3 continuous_lambert_accel(const Vec6& state, const Vec6& target, double w, double t_go,
-                              int segments = 1, double out_of_plane_horizon_s = 400.0);
+                              int segments = 1, double out_of_plane_horizon_s = 400.0,
+                              const Vec3& design_accel = Vec3::Zero());
+
+// The same law with the coast supplied: coast_end is where the state would
+// be at t_go without thrust (the CW law uses Phi(t_go) x; the transfer
+// guidance passes the coast on the estimated orbits, gnc/coast_prediction.h,
+// in the same coordinates as state and target). The thrust's effect stays the
+// CW response: the plan is re-solved every cycle, so its O(e) error shrinks
+// with the remaining thrust. H-bar keeps the rolling-horizon CW law.
+Vec3 continuous_lambert_accel_from_coast(const Vec6& state, const Vec6& coast_end,
+                                         const Vec6& target, double w, double t_go,
+                                         int segments = 1, double out_of_plane_horizon_s = 400.0,
+                                         const Vec3& design_accel = Vec3::Zero());
 
 // Forced straight-line motion along the V-bar towards a docking point
 // (thesis §3.1.2, phase S3-S4). The CW coupling terms are cancelled (exact

@@ -13,7 +13,8 @@ namespace {
 // A reminder, not a layout rule: when GncTelemetry gains or loses a field,
 // decide whether it crosses the link, update encode()/decode(), the byte
 // count, the protocol version and docs/link.md, then this number.
-static_assert(sizeof(GncTelemetry) == 576,
+// (NavSolution's target inertial state stays on board: guidance input, not logged.)
+static_assert(sizeof(GncTelemetry) == 656,
               "GncTelemetry changed: extend the housekeeping codec (gnc/housekeeping.h)");
 
 constexpr std::uint8_t kFlagNavValid = 1u << 0;

@@ -177,6 +177,9 @@ void Navigation::update_filters(const SensorFrame& frame, const Inputs& in) {
     P.topLeftCorner<3, 3>() += relative_bias_cov_H_;
     s.sigma_x_CT_H = P.diagonal().cwiseSqrt();
     s.orbit_rate_rad_s = target_.orbit_rate_rad_s;
+    s.target_inertial_valid = frames_set_;
+    s.target_time_s = t_frames_;
+    s.rv_TN_N = stack(target_.r_TN_N, target_.v_TN_N);
   } else if (orbit_.initialized()) {
     s.orbit_rate_rad_s = orbit_.orbit_rate_rad_s();
   }

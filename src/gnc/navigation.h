@@ -150,6 +150,12 @@ struct NavSolution {
   Vec3 r_CN_N = Vec3::Zero();  // chaser's inertial state (orbit filter)
   Vec3 v_CN_N = Vec3::Zero();
   double orbit_position_sigma_m = 0.0;  // largest axis
+  // The target's inertial state behind the Hill frame (the chaser's orbit
+  // estimate less the relative one), valid at target_time_s; filter mode only
+  // (the ideal message carries no inertial state).
+  bool target_inertial_valid = false;
+  double target_time_s = 0.0;
+  Vec6 rv_TN_N = Vec6::Zero();
   RelativeSource relative_source = RelativeSource::kNone;
   // NIS of the latest update of each filter (relative, attitude, orbit)
   // and the counts the gates and the filters keep.

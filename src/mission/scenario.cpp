@@ -489,7 +489,7 @@ void read_approach_laws(const ConfigNode& laws, double guidance_period_s, double
 }
 
 void read_laws(const ConfigNode& plan, double guidance_period_s, double w, PlanLawParams& l) {
-  l.lambert_segments = static_cast<int>(plan.integer("lambert_segments", 1, 1, 2));
+  l.lambert_segments = static_cast<int>(plan.integer("lambert_segments", 1, 1, 64));
   l.hold_horizon_s = plan.number("hold_horizon_s", Range::positive());
   l.relative_lambert.period_s = guidance_period_s;  // one impulse per guidance cycle
   const auto laws = plan.optional_child("laws");
@@ -572,6 +572,10 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
         leg.fail("duration_orbits", "must be 0.5 for a two-impulse leg (Eq. 3.6, 3.10)");
       }
       ph.coast_s = leg.number("coast_s", 0.0, Range::non_negative());
+      ph.lambert_segments = static_cast<int>(leg.integer("lambert_segments", 0, 0, 64));
+      if (ph.lambert_segments > 0 && ph.law != GuidanceLaw::kContinuousLambert) {
+        leg.fail("lambert_segments", "applies to guidance: continuous_lambert only");
+      }
       if (ph.law == GuidanceLaw::kRelativeLambert && !impulsive) {
         // In plane the CW two-point problem is singular at whole orbits: the
         // altitude cannot change (z(T) = z0 whatever the departure velocity).
@@ -830,6 +834,16 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   g.desaturation.translate_while_unloading = desat.boolean("translate_while_unloading");
 
   g.plan = read_plan(gnc.child("plan"), g.pwm.period_s, s.world.orbit.rate_rad_s());
+  {
+    // The transfers' coast model follows the world the scenario flies in
+    // unless set (docs/gnc.md, "Coast prediction").
+    const ConfigNode plan = gnc.child("plan");
+    const bool nonlinear_world = s.world.truth == TruthModel::kNonlinear;
+    const std::string coast = plan.text("coast_prediction", nonlinear_world ? "orbit" : "cw");
+    if (coast != "cw" && coast != "orbit")
+      plan.fail("coast_prediction", "must be one of: cw, orbit");
+    g.plan.laws.coast_prediction = coast == "cw" ? CoastPrediction::kCw : CoastPrediction::kOrbit;
+  }
   if (g.plan.docking_phase() < 0 && g.plan.phases.back().maneuver != Maneuver::kHold) {
     // Without a docking leg the plan must end on a hold, or the last leg's
     // guidance would have nothing to hand over to.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "common/cw.h"
 #include "gnc/guidance.h"
@@ -27,7 +28,9 @@ const Vec6 kS3 = state(Vec3(-500, 0, 0), Vec3::Zero());
 TEST(ContinuousLambert, OrbitRaisingIsTheConstantThrustOfEq38) {
   // gamma_x = -w^2 dz / (4 pi) with dz = 0 - 3000 m.
   const double gamma_x = kW * kW * 3000.0 / (4.0 * kPi);
-  for (int segments : {1, 2}) {
+  // Least energy over 16 pieces chooses the same profile: the constant
+  // tangential thrust is the minimum-energy raise over one orbit.
+  for (int segments : {1, 2, 16}) {
     const Vec3 a = continuous_lambert_accel(kS1, kS2, kW, kT, segments);
     EXPECT_NEAR(a.x(), gamma_x, 1e-9 * gamma_x) << segments;
     EXPECT_NEAR(a.y(), 0.0, 1e-12);
@@ -87,6 +90,74 @@ TEST(ContinuousLambert, ClosedLoopFromAnOffNominalStart) {
   EXPECT_LT(two.tail<3>().norm(), 1e-3);
   const Vec6 one = fly(start, kS2, kT, 1);
   EXPECT_GT((one.head<3>() - kS2.head<3>()).norm(), (two.head<3>() - kS2.head<3>()).norm());
+}
+
+// Delta-V of the closed loop above (sum over the cycles of |a| dt, per axis).
+struct Flown {
+  Vec6 end;
+  double delta_v_mps = 0.0;
+};
+Flown fly_counting(const Vec6& start, const Vec6& target, double duration, int segments) {
+  Flown f;
+  Vec6 x = start;
+  for (double t = 0.0; t < duration - 5.0; t += 1.0) {
+    const Vec3 a = continuous_lambert_accel(x, target, kW, duration - t, segments);
+    f.delta_v_mps += a.cwiseAbs().sum();
+    x = cw_propagate(x, kW, 1.0, a);
+  }
+  f.end = cw_propagate(x, kW, duration - std::floor((duration - 5.0) + 1.0));
+  return f;
+}
+
+TEST(ContinuousLambert, LeastEnergyRemovesAnUnplannedOscillationCheaply) {
+  // S1 with a 200 m in-plane oscillation on top of the drift (what an
+  // eccentric target orbit leaves at S1): the drift speed 10 cm/s short of
+  // that of its altitude, the centre of the oscillation 200 m higher.
+  Vec6 start = kS1;
+  start[3] -= 0.1;
+  // In CW terms the oscillation is about z_c = 4 z - 2 x' / w (181 m above
+  // S1) with amplitude A = |z - z_c|. The cheapest way known: the constant
+  // raise from z_c and two V-bar impulses of w A / 4 each for the
+  // oscillation.
+  const double z_c = 4.0 * start[2] - 2.0 * start[3] / kW;
+  const double amplitude = std::abs(start[2] - z_c);
+  const double ideal = kW * kW * z_c / (4.0 * kPi) * kT + 0.5 * kW * amplitude;
+  const Flown halves = fly_counting(start, kS2, kT, 2);
+  const Flown least = fly_counting(start, kS2, kT, 16);
+  for (const Flown* f : {&halves, &least}) {
+    EXPECT_LT((f->end.head<3>() - kS2.head<3>()).norm(), 0.5);
+    EXPECT_LT(f->end.tail<3>().norm(), 3e-3);
+  }
+  // The two halves answer with a constant R-bar thrust; least energy mostly
+  // with V-bar thrust, twice as effective on the oscillation.
+  EXPECT_LT(least.delta_v_mps, 1.03 * ideal);
+  EXPECT_GT(halves.delta_v_mps, least.delta_v_mps + 0.1);
+  std::printf("ideal %.4f m/s, least energy %.4f, two halves %.4f\n", ideal, least.delta_v_mps,
+              halves.delta_v_mps);
+}
+
+TEST(ContinuousLambert, LeastEnergyAboutTheDesignKeepsTheRadialTransfer) {
+  // Over one orbit a V-bar displacement is cheaper with V-bar thrust (a
+  // drift): plain least energy would turn the thesis' radial transfer into
+  // another maneuver. The flight software passes the leg's design thrust.
+  const Vec3 a = continuous_lambert_accel(kS2, kS3, kW, kT, 16);
+  EXPECT_GT(std::abs(a.x()), 0.1 * std::abs(a.z()));
+  // About the design thrust of Eq. 3.14 the profile is that design.
+  const double gamma_z = kW * kW * 2500.0 / (4.0 * kPi);
+  const Vec3 b = continuous_lambert_accel(kS2, kS3, kW, kT, 16, 400.0, Vec3(0, 0, gamma_z));
+  EXPECT_NEAR(b.x(), 0.0, 1e-9 * gamma_z);
+  EXPECT_NEAR(b.z(), gamma_z, 1e-9 * gamma_z);
+}
+
+TEST(ContinuousLambert, CoastOfTheCwModelGivesTheCwLaw) {
+  const Vec6 start = state(Vec3(-4000, 5, 800), Vec3(0.3, 0.01, -0.2));
+  const Vec6 target = state(Vec3(-1000, 0, 0), Vec3::Zero());
+  for (int segments : {1, 2, 8}) {
+    const Vec3 a = continuous_lambert_accel(start, target, kW, 3000.0, segments);
+    const Vec3 b = continuous_lambert_accel_from_coast(start, cw_transition(kW, 3000.0) * start,
+                                                       target, kW, 3000.0, segments);
+    EXPECT_EQ(a, b) << segments;
+  }
 }
 
 TEST(ContinuousLambert, OutOfPlaneOffsetIsRemoved) {
