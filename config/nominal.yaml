@@ -127,7 +127,8 @@ gnc:
   plan:                   # the thesis' four legs S0 -> S1 -> S2 -> S3 -> S4 (§3.1.2, Table 3.1)
     lambert_segments: 16  # continuous Lambert-type: 1 thesis least squares (Eq. 2.54); 2 two halves;
                           # more: least-energy correction about the design thrust (docs/gnc.md)
-    coast_prediction: orbit   # coast of the transfers on the estimated orbits (cw: the CW model)
+    # coast_prediction: orbit (the default with the nonlinear truth): the transfers' coast
+    # on the estimated orbits; cw (the default with the CW truth): the CW model
     hold_horizon_s: 400.0 # rolling horizon of the Lambert-type hold (and of H-bar in transfers)
     legs:
       - name: free_drift            # S0 -> S1: ends where the raise must start (S1 rule, §2.2.3)
