@@ -379,6 +379,22 @@ TEST(Mission, ConfigProblemsNameTheirPlace) {
   EXPECT_THROW(load_scenario(kNominal, {"gnc.navigation_filter.gate_probability=2"}), ConfigError);
   // The PWM period must hold whole control periods.
   EXPECT_THROW(load_scenario(kNominal, {"gnc.pwm.period_s=0.25"}), ConfigError);
+  // Transfer guidance: the coast model by name, pieces in range and only
+  // where the law has them; the coast follows the truth unless set.
+  EXPECT_THROW(load_scenario(kNominal, {"gnc.plan.coast_prediction=kepler"}), ConfigError);
+  EXPECT_THROW(load_scenario(kNominal, {"gnc.plan.lambert_segments=65"}), ConfigError);
+  EXPECT_THROW(load_scenario(kNominal, {"gnc.plan.legs.1.guidance=lqr",
+                                        "gnc.plan.legs.1.lambert_segments=4"}),
+               ConfigError);
+  EXPECT_EQ(load_scenario(kNominal, {"sim.truth=cw"}).gnc.plan.laws.coast_prediction,
+            CoastPrediction::kCw);
+  EXPECT_EQ(load_scenario(kNominal, {"sim.truth=cw", "gnc.plan.coast_prediction=orbit"})
+                .gnc.plan.laws.coast_prediction,
+            CoastPrediction::kOrbit);
+  EXPECT_EQ(load_scenario(kNominal, {"gnc.plan.legs.2.lambert_segments=2"})
+                .gnc.plan.phases[3]
+                .lambert_segments,
+            2);
   // An inertia matrix that no rigid body can have.
   EXPECT_THROW(load_scenario(kNominal, {"chaser.inertia_kgm2=[[1,0,0],[0,1,0],[0,0,5]]"}),
                ConfigError);
@@ -542,6 +558,27 @@ TEST(PlanLaws, RelativeLambertFiniteBurnsDockTheIdealNominal) {
         std::string(leg) == "orbit_raising" ? Vec3(-3000, 0, 0) : Vec3(-500, 0, 0);
     EXPECT_LT((p->end_r_CT_H_m - waypoint).norm(), 10.0) << leg;  // inside the hold tolerance
   }
+}
+
+TEST(PlanLaws, EccentricTargetOrbitCostsTheRaiseNoMore) {
+  // config/nominal.yaml as shipped (every error, filter navigation) on a
+  // target orbit of e = 3e-4: the chaser reaches S1 with a 0.2 km in-plane
+  // oscillation. The 16 pieces about the design thrust remove it with V-bar
+  // thrust and the coast follows the estimated orbits: 1.755 m/s flown for
+  // 1.608 m/s net (circular: 1.808 m/s). The CW coast with two halves flew
+  // 2.378 m/s for 1.858 m/s net there (docs/gnc.md).
+  const Scenario s = load_scenario(kNominal, {"orbit.eccentricity=0.0003"});
+  ASSERT_EQ(s.gnc.plan.laws.coast_prediction, CoastPrediction::kOrbit);
+  const RunResult r = run_mission(s, {});
+  const PhaseRecord* raise = find_phase(r, "orbit_raising");
+  ASSERT_NE(raise, nullptr);
+  std::printf("e = 3e-4: %s, %.3f kg, raise %.4f m/s flown, %.4f m/s net\n", r.end_reason.c_str(),
+              r.propellant_kg, raise->delta_v_mps, raise->delta_v_net_mps);
+  EXPECT_TRUE(r.docked) << r.end_reason;
+  EXPECT_TRUE(r.contact.inside_envelope);
+  EXPECT_LT(raise->delta_v_mps, 1.85);
+  EXPECT_LT(raise->delta_v_mps, 1.15 * raise->delta_v_net_mps);
+  EXPECT_LT((raise->end_r_CT_H_m - Vec3(-3000, 0, 0)).norm(), 5.0);
 }
 
 TEST(PlanLaws, RbarFlyAroundDocksOnTheFiltersWithTargetPointing) {
