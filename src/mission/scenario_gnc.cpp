@@ -1,0 +1,356 @@
+// The flight software's part of a scenario: the navigation filters'
+// tunings and sensor knowledge (docs/navigation.md) and the mission plan
+// with its guidance laws (docs/guidance.md, docs/scenario.md).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "common/rotation.h"
+#include "mission/scenario_readers.h"
+
+namespace rvd::scenario_io {
+namespace {
+
+// What the flight software knows of a range/bearing sensor: its mounting
+// and datasheet sigmas (noise and per-run bias combined), never the values
+// drawn for a run.
+RangeBearingSensorModel range_bearing_knowledge(
+    const Vec3& position_BG, const Quat& q_SB, double min_range, double max_range,
+    const RangeBearingValues& noise_min, const RangeBearingValues& noise_max,
+    const RangeBearingValues& bias_min, const RangeBearingValues& bias_max, double delay_s) {
+  // Floors keep the filter's innovation covariance positive with error-free
+  // sensors (sensors.errors: false).
+  const Vec3 floor(1e-3, 1e-6, 1e-6);
+  auto total = [&](const RangeBearingValues& n, const RangeBearingValues& b) -> Vec3 {
+    const Vec3 v(std::hypot(n.range_m, b.range_m), std::hypot(n.azimuth_rad, b.azimuth_rad),
+                 std::hypot(n.elevation_rad, b.elevation_rad));
+    return v.cwiseMax(floor);
+  };
+  RangeBearingSensorModel m;
+  m.position_BG_m = position_BG;
+  m.q_SB = q_SB;
+  m.min_range_m = min_range;
+  m.max_range_m = max_range;
+  m.sigma_at_min_range = total(noise_min, bias_min);
+  m.sigma_at_max_range = total(noise_max, bias_max);
+  m.bias_sigma_at_min_range = Vec3(bias_min.range_m, bias_min.azimuth_rad, bias_min.elevation_rad);
+  m.bias_sigma_at_max_range = Vec3(bias_max.range_m, bias_max.azimuth_rad, bias_max.elevation_rad);
+  m.delay_s = delay_s;
+  return m;
+}
+
+}  // namespace
+
+// gnc.navigation and the optional gnc.navigation_filter section: the
+// filters' tunings (defaults in docs/navigation.md) and the sensor knowledge
+// taken from the scenario's nominal sensor suite.
+NavigationParams read_navigation(const ConfigNode& gnc, const Scenario& s, bool filter) {
+  NavigationParams n;
+  n.mode = filter ? NavigationMode::kFilter : NavigationMode::kIdeal;
+  n.step_s = s.world.step_s;
+  NavigationFilterParams& f = n.filter;
+  const SensorSuiteParams& sensors = s.world.sensors;
+  const bool nonlinear_world = s.world.truth == TruthModel::kNonlinear;
+  const auto node = gnc.optional_child("navigation_filter");
+  auto num = [&](const char* key, double fallback, Range r) {
+    return node ? node->number(key, fallback, r) : fallback;
+  };
+  auto txt = [&](const char* key, const std::string& fallback) {
+    return node ? node->text(key, fallback) : fallback;
+  };
+  // The relative prediction model and the orbit filter's J2 follow the world
+  // the scenario flies in unless set.
+  const std::string dyn = txt("relative_dynamics", nonlinear_world ? "nonlinear" : "cw");
+  if (dyn != "cw" && dyn != "nonlinear") {
+    node->fail("relative_dynamics", "must be one of: cw, nonlinear");
+  }
+  f.relative_dynamics = dyn == "cw" ? RelativeDynamics::kCw : RelativeDynamics::kNonlinear;
+  const bool j2 =
+      node ? node->boolean("orbit_j2", nonlinear_world && s.world.environment.gravity.j2_enabled)
+           : (nonlinear_world && s.world.environment.gravity.j2_enabled);
+  f.orbit.gravity.mu_m3_s2 = s.world.environment.gravity.mu_m3_s2;
+  f.orbit.gravity.radius_m = s.world.environment.gravity.equatorial_radius_m;
+  f.orbit.gravity.j2 = s.world.environment.gravity.j2;
+  // The Earth's rotation axis at the epoch, from the Earth orientation model
+  // the flight software also uses for GPS (ERFA).
+  f.orbit.gravity.set_pole(earth_rotation_at(epoch_from_utc(s.world.epoch_utc)).pole_N());
+  if (!j2) f.orbit.gravity.j2 = 0.0;
+  const double gate = num("gate_probability", 0.9999, Range::between(0.0, 1.0));
+  f.attitude.gate_probability = gate;
+  f.orbit.gate_probability = gate;
+  f.relative.gate_probability = gate;
+  f.orbit.accel_noise_psd_m2_s3 =
+      num("orbit_accel_psd_m2_s3", f.orbit.accel_noise_psd_m2_s3, Range::non_negative());
+  f.relative.accel_noise_psd_m2_s3 = Vec3::Constant(
+      num("relative_accel_psd_m2_s3", f.relative.accel_noise_psd_m2_s3.x(), Range::non_negative()));
+  f.relative_psd_range_gain =
+      num("relative_psd_range_gain", f.relative_psd_range_gain, Range::non_negative());
+  f.thrust_error_fraction =
+      num("thrust_error_fraction", f.thrust_error_fraction, Range::between(0.0, 1.0));
+  f.thrust_error_correlation_s =
+      num("thrust_error_correlation_s", f.thrust_error_correlation_s, Range::non_negative());
+  f.initial_velocity_sigma_mps =
+      num("initial_velocity_sigma_mps", f.initial_velocity_sigma_mps, Range::positive());
+  f.handover_timeout_s = num("handover_timeout_s", f.handover_timeout_s, Range::positive());
+  f.max_rejections_before_reset = static_cast<int>(
+      node ? node->integer("max_rejections_before_reset", f.max_rejections_before_reset, 1, 1000000)
+           : f.max_rejections_before_reset);
+
+  // Gyro densities from the IMU's datasheet: ARW plus the quantisation
+  // (LSB^2 / 12 per sample is a white density LSB^2 dt / 12), and the
+  // Gauss-Markov bias instability seen as a random walk, sigma sqrt(2 / tau).
+  const InertialTriadParams& gyro = sensors.imu.gyro;
+  const double dt_imu = sensors.imu.timing.period_s();
+  const double lsb = gyro.adc.bits > 0 ? adc_lsb(gyro.adc) : 0.0;
+  const double arw = std::sqrt(gyro.random_walk * gyro.random_walk + lsb * lsb * dt_imu / 12.0);
+  const double rrw =
+      std::isfinite(gyro.bias_instability_tau_s)
+          ? gyro.bias_instability_sigma * std::sqrt(2.0 / gyro.bias_instability_tau_s)
+          : 0.0;
+  f.attitude.gyro_arw_rad_sqrt_s =
+      num("gyro_arw_rad_sqrt_s", std::max(arw, 1e-7), Range::positive());
+  f.attitude.gyro_rrw_rad_s_sqrt_s =
+      num("gyro_rrw_rad_s_sqrt_s", std::max(rrw, 1e-10), Range::positive());
+  f.initial_bias_sigma_rad_s =
+      std::max(std::hypot(gyro.bias_sigma, gyro.bias_instability_sigma), 1e-7);
+
+  f.epoch = epoch_from_utc(s.world.epoch_utc);
+  f.com_BG_m = s.gnc.vehicle.com_BG_m;
+  f.thrust_N = s.gnc.vehicle.thrusters.thrust_N;
+  f.thruster_direction_B = s.gnc.vehicle.thrusters.direction_B;
+  f.gps.position_sigma_m = std::max(sensors.gps.position_sigma_m, 0.01);
+  f.gps.velocity_sigma_mps = std::max(sensors.gps.velocity_sigma_mps, 1e-4);
+  f.imu.delay_s = static_cast<double>(sensors.imu.timing.delay_ticks) * s.world.step_s;
+  const StarTrackerParams& st = sensors.star_tracker;
+  f.star_tracker.q_SB = st.q_SB;
+  f.star_tracker.sigma0_S_rad = st.noise_sigma0_rad.cwiseMax(Vec3::Constant(1e-6));
+  f.star_tracker.rate_gain_S_s = st.noise_rate_gain_s;
+  f.star_tracker.mounting_sigma_rad = st.mounting_error_sigma_rad;
+  f.star_tracker.delay_s = static_cast<double>(st.timing.delay_ticks) * s.world.step_s;
+  for (auto [model, p] :
+       {std::pair{&f.radio_finder, &sensors.radio_finder}, std::pair{&f.lidar, &sensors.lidar}}) {
+    *model = range_bearing_knowledge(p->position_BG_m, p->q_SB, p->min_range_m, p->max_range_m,
+                                     p->noise_sigma_at_min_range, p->noise_sigma_at_max_range,
+                                     p->bias_sigma_at_min_range, p->bias_sigma_at_max_range,
+                                     static_cast<double>(p->timing.delay_ticks) * s.world.step_s);
+  }
+  const CameraParams& cam = sensors.camera;
+  f.camera = range_bearing_knowledge(
+      cam.position_BG_m, cam.q_CB, cam.min_range_m, cam.max_position_range_m,
+      cam.position_noise_sigma_at_min_range, cam.position_noise_sigma_at_max_range,
+      cam.position_bias_sigma_at_min_range, cam.position_bias_sigma_at_max_range,
+      static_cast<double>(cam.timing.delay_ticks) * s.world.step_s);
+  f.camera_max_attitude_range_m = cam.max_attitude_range_m;
+  if (filter && !sensors.enabled) {
+    gnc.fail("navigation", "filter navigation needs the sensors (sensors.enabled: true)");
+  }
+  return n;
+}
+
+namespace {
+
+StraightLineParams read_approach(const ConfigNode& appr) {
+  StraightLineParams a;
+  a.cruise_speed_mps = appr.number("cruise_speed_mps", Range::positive());
+  a.final_speed_mps = appr.number("final_speed_mps", Range::positive());
+  a.slow_distance_m = appr.number("slow_distance_m", Range::non_negative());
+  a.speed_gain_per_s = appr.number("speed_gain_per_s", Range::positive());
+  a.lateral_natural_freq_rad_s = appr.number("lateral_natural_freq_rad_s", Range::positive());
+  a.lateral_damping = appr.number("lateral_damping", Range::positive());
+  a.cone_half_angle_deg =
+      appr.number("cone_half_angle_deg", a.cone_half_angle_deg, Range{0.0, 90.0, false, true});
+  a.cone_base_radius_m =
+      appr.number("cone_base_radius_m", a.cone_base_radius_m, Range::non_negative());
+  return a;
+}
+
+GuidanceLaw read_law(const ConfigNode& n, const std::string& key,
+                     std::initializer_list<const char*> allowed) {
+  const std::string law = n.choice(key, allowed);
+  if (law == "continuous_lambert") return GuidanceLaw::kContinuousLambert;
+  if (law == "modified_zemzev") return GuidanceLaw::kModifiedZemZev;
+  if (law == "lqr") return GuidanceLaw::kLqr;
+  if (law == "relative_lambert") return GuidanceLaw::kRelativeLambert;
+  if (law == "straight_line") return GuidanceLaw::kStraightLine;
+  if (law == "zemzev") return GuidanceLaw::kZemZev;
+  if (law == "apn") return GuidanceLaw::kApn;
+  if (law == "glideslope") return GuidanceLaw::kGlideslope;
+  return GuidanceLaw::kNone;
+}
+
+// Tunings of the final-approach laws (docs/guidance.md, "Final-approach laws").
+void read_approach_laws(const ConfigNode& laws, double guidance_period_s, double w,
+                        PlanLawParams& l) {
+  if (const auto z = laws.optional_child("zemzev")) {
+    ZemZevApproachParams& p = l.zemzev_approach;
+    p.min_t_go_s = z->number("min_t_go_s", p.min_t_go_s, Range::non_negative());
+    p.hop_s = z->number("hop_s", p.hop_s, Range::at_least(guidance_period_s));
+    if (p.hop_s <= p.min_t_go_s) z->fail("hop_s", "must be > min_t_go_s");
+    // Beyond w t_go = 1.2757 rad a V-bar push moves the CW end point
+    // backwards (d x(t) / d x'(0) = 4 sin(wt) / w - 3 t < 0): Eq. 2.5 then
+    // corrects the wrong way. Keep the hops well inside a fifth of an orbit.
+    if (w * p.hop_s > 1.2757) {
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%.0f", 1.2757 / w);
+      z->fail("hop_s", std::string("must be below 1.2757 / w = ") + limit +
+                           " s (beyond a fifth of an orbit the ZEM/ZEV runs away)");
+    }
+  }
+  if (const auto a = laws.optional_child("apn")) {
+    ApnApproachParams& p = l.apn;
+    p.gain = a->number("gain", p.gain, Range::positive());
+    p.min_t_go_s = a->number("min_t_go_s", p.min_t_go_s, Range::non_negative());
+    p.target_accel_weight =
+        a->number("target_accel_weight", p.target_accel_weight, Range::non_negative());
+  }
+  if (const auto g = laws.optional_child("glideslope")) {
+    GlideslopeApproachParams& p = l.glideslope;
+    p.initial_speed_mps = g->number("initial_speed_mps", p.initial_speed_mps, Range::positive());
+    p.final_speed_mps = g->number("final_speed_mps", p.final_speed_mps, Range::positive());
+    p.segments = static_cast<int>(g->integer("segments", p.segments, 1, 1000));
+    p.min_t_go_s = g->number("min_t_go_s", p.min_t_go_s, Range::non_negative());
+  }
+}
+
+void read_laws(const ConfigNode& plan, double guidance_period_s, double w, PlanLawParams& l) {
+  l.lambert_segments = static_cast<int>(plan.integer("lambert_segments", 1, 1, 64));
+  l.hold_horizon_s = plan.number("hold_horizon_s", Range::positive());
+  l.relative_lambert.period_s = guidance_period_s;  // one impulse per guidance cycle
+  const auto laws = plan.optional_child("laws");
+  if (!laws) return;
+  if (const auto z = laws->optional_child("modified_zemzev")) {
+    l.zemzev.prediction_horizon_s = z->number("prediction_horizon_s", l.zemzev.prediction_horizon_s,
+                                              Range::at_least(guidance_period_s));
+  }
+  if (const auto q = laws->optional_child("lqr")) {
+    if (q->has("q_diag")) {
+      const std::vector<double> v = q->numbers("q_diag", 6, Range::non_negative());
+      for (int i = 0; i < 6; ++i) l.lqr.q_diag[i] = v[static_cast<std::size_t>(i)];
+    }
+    l.lqr.r_diag = q->vec3("r_diag", l.lqr.r_diag, Range::positive());
+    l.lqr.feedforward = q->boolean("feedforward", l.lqr.feedforward);
+  }
+  if (const auto r = laws->optional_child("relative_lambert")) {
+    l.relative_lambert.min_t_go_s =
+        r->number("min_t_go_s", l.relative_lambert.min_t_go_s, Range::non_negative());
+    l.relative_lambert.plan_accel_fraction =
+        r->number("plan_accel_fraction", l.relative_lambert.plan_accel_fraction,
+                  Range{0.0, 1.0, false, true});
+    l.relative_lambert.correction_deadband_mps =
+        r->number("correction_deadband_mps", l.relative_lambert.correction_deadband_mps,
+                  Range::non_negative());
+  }
+  read_approach_laws(*laws, guidance_period_s, w, l);
+}
+
+}  // namespace
+
+// gnc.plan: the legs of the mission (thesis §3.1.1-3.1.2), each flattened
+// into its maneuver phase and, if it has one, the hold at its end point.
+MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w) {
+  MissionPlan p;
+  read_laws(plan, guidance_period_s, w, p.laws);
+  const std::vector<ConfigNode> legs = plan.items("legs");
+  if (legs.empty()) plan.fail("legs", "must list at least one leg");
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const ConfigNode& leg = legs[i];
+    PlanPhase ph;
+    ph.name = leg.text("name");
+    ph.leg = static_cast<int>(i);
+    ph.waypoint = leg.text("waypoint", "");
+    const std::string m =
+        leg.choice("maneuver", {"free_drift", "tangential_transfer", "radial_transfer", "hohmann",
+                                "radial_boost", "fly_around", "cw_transfer", "straight_line"});
+    if (m == "free_drift") {
+      ph.maneuver = Maneuver::kFreeDrift;
+      ph.min_duration_s = leg.number("min_duration_s", Range::non_negative());
+    } else if (m == "straight_line") {
+      ph.maneuver = Maneuver::kStraightLine;
+      ph.docking = leg.boolean("docking");
+      // The final-approach laws fly the docking leg only (they end in
+      // contact, not on a point at rest).
+      ph.law = ph.docking
+                   ? read_law(leg, "guidance", {"straight_line", "zemzev", "apn", "glideslope"})
+                   : read_law(leg, "guidance", {"straight_line"});
+      if (!ph.docking) {
+        ph.target_H_m = leg.vec3("to_H_m");
+        ph.position_tol_m = leg.number("position_tol_m", Range::positive());
+        ph.speed_tol_mps = leg.number("speed_tol_mps", Range::positive());
+      } else if (i + 1 != legs.size()) {
+        leg.fail("docking", "a docking line must be the last leg");
+      }
+      ph.approach = read_approach(leg.child("approach"));
+    } else {
+      ph.maneuver = m == "tangential_transfer" ? Maneuver::kTangentialTransfer
+                    : m == "radial_transfer"   ? Maneuver::kRadialTransfer
+                    : m == "hohmann"           ? Maneuver::kHohmann
+                    : m == "radial_boost"      ? Maneuver::kRadialBoost
+                    : m == "fly_around"        ? Maneuver::kFlyAround
+                                               : Maneuver::kCwTransfer;
+      ph.target_H_m = leg.vec3("to_H_m");
+      ph.law = read_law(leg, "guidance",
+                        {"continuous_lambert", "modified_zemzev", "lqr", "relative_lambert"});
+      const bool impulsive =
+          ph.maneuver == Maneuver::kHohmann || ph.maneuver == Maneuver::kRadialBoost;
+      // The two-impulse legs of §3.1.1 take half an orbit (Eq. 3.6, 3.10).
+      ph.duration_orbits = leg.number("duration_orbits", Range::positive());
+      if (impulsive && ph.duration_orbits != 0.5) {
+        leg.fail("duration_orbits", "must be 0.5 for a two-impulse leg (Eq. 3.6, 3.10)");
+      }
+      ph.coast_s = leg.number("coast_s", 0.0, Range::non_negative());
+      ph.lambert_segments = static_cast<int>(leg.integer("lambert_segments", 0, 0, 64));
+      if (ph.lambert_segments > 0 && ph.law != GuidanceLaw::kContinuousLambert) {
+        leg.fail("lambert_segments", "applies to guidance: continuous_lambert only");
+      }
+      if (ph.law == GuidanceLaw::kRelativeLambert && !impulsive) {
+        // In plane the CW two-point problem is singular at whole orbits: the
+        // altitude cannot change (z(T) = z0 whatever the departure velocity).
+        const double n = ph.duration_orbits;
+        if (std::abs(n - std::round(n)) < 1e-6 && ph.maneuver == Maneuver::kTangentialTransfer) {
+          leg.fail("guidance",
+                   "relative_lambert cannot change the altitude in a whole number of orbits "
+                   "(use maneuver: hohmann)");
+        }
+      }
+    }
+    ph.point_sensors = leg.boolean("point_sensors", false);
+    if (ph.point_sensors && ph.docking) {
+      leg.fail("point_sensors",
+               "a docking line holds the Hill frame (or the target's axes from the camera)");
+    }
+    const std::string name = ph.name;
+    const Vec3 end = ph.target_H_m;
+    p.phases.push_back(ph);
+    if (const auto hold = leg.optional_child("hold")) {
+      if (ph.maneuver == Maneuver::kFreeDrift || ph.docking) {
+        hold->fail_here("a free drift or a docking line has no hold");
+      }
+      PlanPhase h;
+      h.name = hold->text("name");
+      h.leg = static_cast<int>(i);
+      h.maneuver = Maneuver::kHold;
+      h.law = read_law(*hold, "guidance", {"continuous_lambert", "modified_zemzev", "lqr"});
+      h.target_H_m = end;
+      h.hold_min_s = hold->number("min_s", Range::non_negative());
+      h.hold_max_s = hold->number("max_s", Range::positive());
+      if (h.hold_max_s < h.hold_min_s) hold->fail("max_s", "must be >= min_s");
+      h.position_tol_m = hold->number("position_tol_m", Range::positive());
+      h.speed_tol_mps = hold->number("speed_tol_mps", Range::positive());
+      h.point_sensors = ph.point_sensors;  // the hold keeps its leg's attitude reference
+      p.phases.push_back(h);
+    }
+  }
+  if (static_cast<int>(p.phases.size()) > kMaxPlanPhases) {
+    plan.fail("legs", "make more than " + std::to_string(kMaxPlanPhases) + " phases");
+  }
+  for (std::size_t i = 0; i < p.phases.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (p.phases[i].name == p.phases[j].name) {
+        plan.fail("legs", "use the phase name '" + p.phases[i].name + "' twice");
+      }
+    }
+  }
+  return p;
+}
+
+}  // namespace rvd::scenario_io
