@@ -37,27 +37,17 @@ Vec6 coast_inertial(const Vec6& rv_N, double dt_s, const EarthGravity& g, double
   return x;
 }
 
-CoastPair coast_pair(const CoastPair& start, double dt_s, const EarthGravity& g,
-                     double max_step_s) {
-  // The same steps for both: their integration errors, nearly equal on two
-  // orbits this close, cancel in the difference.
-  const int n = steps_for(dt_s, max_step_s);
-  CoastPair p{coast_inertial(start.rv_TN_N, dt_s, g, std::abs(dt_s) / n),
-              coast_inertial(start.rv_CN_N, dt_s, g, std::abs(dt_s) / n)};
-  return p;
-}
-
 Vec6 predict_coast_relative(const Vec6& rv_TN_N, const Vec6& x_CT_H, double dt_s,
                             const EarthGravity& g, double max_step_s) {
   // The Hill frame rolls about the radius with the target's out-of-plane
   // (J2) acceleration: the same acceleration in both directions of the map.
   const Vec3 a_T0 = gravity_accel(rv_TN_N.head<3>(), g);
-  CoastPair start;
-  start.rv_TN_N = rv_TN_N;
-  start.rv_CN_N = inertial_state_from_hill(rv_TN_N, x_CT_H, a_T0);
-  const CoastPair end = coast_pair(start, dt_s, g, max_step_s);
-  const Vec3 a_T1 = gravity_accel(end.rv_TN_N.head<3>(), g);
-  return relative_state_hill(end.rv_TN_N, end.rv_CN_N, a_T1);
+  const Vec6 rv_CN_N = inertial_state_from_hill(rv_TN_N, x_CT_H, a_T0);
+  // The same steps for both vehicles: their integration errors, nearly
+  // equal on two orbits this close, cancel in the difference.
+  const Vec6 end_T = coast_inertial(rv_TN_N, dt_s, g, max_step_s);
+  const Vec6 end_C = coast_inertial(rv_CN_N, dt_s, g, max_step_s);
+  return relative_state_hill(end_T, end_C, gravity_accel(end_T.head<3>(), g));
 }
 
 }  // namespace rvd

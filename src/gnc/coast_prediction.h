@@ -25,16 +25,9 @@
 
 namespace rvd {
 
-// The 12-state of both vehicles, ECI, after dt of coasting (RK4 in equal
-// steps of at most max_step_s). rv = [r_N; v_N].
-struct CoastPair {
-  Vec6 rv_TN_N = Vec6::Zero();
-  Vec6 rv_CN_N = Vec6::Zero();
-};
-CoastPair coast_pair(const CoastPair& start, double dt_s, const EarthGravity& gravity,
-                     double max_step_s);
-
-// One vehicle alone (the target's estimate brought to the current time).
+// One vehicle's inertial state rv = [r_N; v_N] after dt of coasting, RK4 in
+// equal steps of at most max_step_s (the target's estimate brought to the
+// current time; both vehicles of the prediction below).
 Vec6 coast_inertial(const Vec6& rv_N, double dt_s, const EarthGravity& gravity, double max_step_s);
 
 // The relative state x_CT_H = [r_CT_H; v_CT_H] (Hill frame of the target,

@@ -179,12 +179,7 @@ void read_sensors(const ConfigNode& node, double step_s, SensorSuiteParams& p) {
   // The models' own consistency checks (ranges, limits), reported as
   // configuration problems of the sensors section.
   try {
-    validate(p.gps);
-    validate(p.imu);
-    validate(p.star_tracker);
-    validate(p.radio_finder, "radio_finder");
-    validate(p.lidar, "lidar");
-    validate(p.camera);
+    validate(p);
   } catch (const RuntimeError& e) {
     node.fail_here(e.what());
   }

@@ -24,6 +24,15 @@ SensorSuiteParams suggested_sensor_suite(double base_step_s) {
   return p;
 }
 
+void validate(const SensorSuiteParams& p) {
+  validate(p.gps);
+  validate(p.imu);
+  validate(p.star_tracker);
+  validate(p.radio_finder, "radio_finder");
+  validate(p.lidar, "lidar");
+  validate(p.camera);
+}
+
 SensorSuite::SensorSuite(const SensorSuiteParams& params, std::uint64_t seed, const Epoch& epoch)
     : params_(params),
       epoch_(epoch),
@@ -46,12 +55,7 @@ SensorSuite::SensorSuite(const SensorSuiteParams& params, std::uint64_t seed, co
       radio_finder_(params.radio_finder.timing),
       lidar_(params.lidar.timing),
       camera_(params.camera.timing) {
-  validate(params.gps);
-  validate(params.imu);
-  validate(params.star_tracker);
-  validate(params.radio_finder, "radio_finder");
-  validate(params.lidar, "lidar");
-  validate(params.camera);
+  validate(params);
   gps_.set_faults(params.gps_faults);
   imu_.set_faults(params.imu_faults);
   star_tracker_.set_faults(params.star_tracker_faults);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "common/cw.h"
 #include "common/error.h"
@@ -274,6 +275,15 @@ Vec6 fly_open_loop(const Vec6& x0, const FiniteBurnTransfer& f) {
   return cw_propagate(x, kW, f.arrival.end_s - f.arrival.start_s, f.arrival.accel);
 }
 
+// The thesis' two-impulse legs flown as finite burns at the planned
+// acceleration: start, target, impulsive delta-V of Eq. 3.6 / 3.10, name.
+// The Hohmann leg starts half an arc early (its arcs centred on S1).
+std::vector<std::tuple<Vec6, Vec6, double, const char*>> thesis_finite_burn_legs() {
+  const double dz = 3000.0;
+  const double tau_guess = 0.25 * kW * dz / kPlanAccel;
+  return {{hohmann_lead_start(dz, tau_guess), kS2, 0.5 * kW * dz, "Hohmann leg to S2"},
+          {kS2, kS3, 0.5 * kW * 2500.0, "radial boost S2-S3"}};
+}
 TEST(RelativeLambertFiniteBurn, ArcsReachTheTargetStateOnTheCwPlant) {
   // The two constant-thrust arcs, propagated with the CW closed form
   // (cw_propagate, independent of the pulse responses the solver uses),
@@ -282,11 +292,7 @@ TEST(RelativeLambertFiniteBurn, ArcsReachTheTargetStateOnTheCwPlant) {
   // the impulse times cost the impulses' delta-V (Eq. 3.6: 2 w dz / 4;
   // Eq. 3.10: 2 w dx / 4) to 1e-5 relative, with arcs of exactly
   // (w d / 4) / a: no finite-burn loss in the CW model.
-  const double dz = 3000.0;
-  const double tau_guess = 0.25 * kW * dz / kPlanAccel;
-  for (const auto& [start, target, ideal, name] :
-       {std::tuple{hohmann_lead_start(dz, tau_guess), kS2, 0.5 * kW * dz, "Hohmann leg to S2"},
-        std::tuple{kS2, kS3, 0.5 * kW * 2500.0, "radial boost S2-S3"}}) {
+  for (const auto& [start, target, ideal, name] : thesis_finite_burn_legs()) {
     const FiniteBurnTransfer f =
         finite_burn_lambert(start, target.head<3>(), kW, kT / 2, kPlanAccel);
     const Vec6 end = fly_open_loop(start, f);
@@ -331,11 +337,7 @@ TEST(RelativeLambertFiniteBurn, ClosedLoopWithThrustErrorsReachesTheTarget) {
   // than commanded and 1 % of cross-axis thrust (a misaligned pair), which
   // the re-solved arcs must absorb within the 20 % margin.
   RelativeLambertGuidanceParams p;
-  const double dz = 3000.0;
-  const double tau_guess = 0.25 * kW * dz / kPlanAccel;
-  for (const auto& [start, target, ideal, name] :
-       {std::tuple{hohmann_lead_start(dz, tau_guess), kS2, 0.5 * kW * dz, "Hohmann leg to S2"},
-        std::tuple{kS2, kS3, 0.5 * kW * 2500.0, "radial boost S2-S3"}}) {
+  for (const auto& [start, target, ideal, name] : thesis_finite_burn_legs()) {
     const FiniteBurnTransfer f =
         finite_burn_lambert(start, target.head<3>(), kW, kT / 2, kPlanAccel);
     Vec6 x = start;
