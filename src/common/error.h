@@ -18,4 +18,12 @@ class RuntimeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output could not be written (disk full, file-size limit, permission):
+// the message names the file and the system's reason. The programs exit
+// with code 4 on it.
+class IoError : public RuntimeError {
+ public:
+  using RuntimeError::RuntimeError;
+};
+
 }  // namespace rvd

@@ -1,15 +1,15 @@
 // A CSV file written row by row; fields are formatted with %.10g so the same
-// run gives the same bytes. A row goes to the file whole (end_row), so a run
-// that stops on an error leaves complete lines once the stream is closed or
-// destroyed.
+// run gives the same bytes. Rows go to the file whole through a LineFile
+// (common/line_file.h): every write is checked (IoError), and at any instant
+// the file ends with a complete row. A run that stops on an error or a
+// signal leaves the rows ended so far (abandon(), or the destructor).
 #pragma once
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
-#include "common/error.h"
+#include "common/line_file.h"
 #include "common/types.h"
 
 namespace rvd {
@@ -18,35 +18,33 @@ class CsvWriter {
  public:
   CsvWriter() = default;
   void open(const std::filesystem::path& path, const std::string& header) {
-    out_.open(path, std::ios::binary | std::ios::trunc);
-    if (!out_) throw RuntimeError(path.string() + ": cannot open for writing");
-    out_ << header << '\n';
+    file_.open(path);
+    file_.append(header);
+    file_.end_line();
   }
-  bool is_open() const { return out_.is_open(); }
+  bool is_open() const { return file_.is_open(); }
   CsvWriter& field(double v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return raw(buf);
+    const int n = std::snprintf(buf, sizeof buf, "%.10g", v);
+    return raw(std::string_view(buf, static_cast<std::size_t>(n)));
   }
   CsvWriter& field(const std::string& s) { return raw(s); }
   CsvWriter& vec(const Vec3& v) { return field(v.x()).field(v.y()).field(v.z()); }
-  void end_row() {
-    out_ << line_ << '\n';
-    line_.clear();
-  }
-  void close() {
-    out_.flush();
-    out_.close();
-  }
+  void end_row() { file_.end_line(); }
+  // Writes what is left and closes, checked (IoError).
+  void close() { file_.close(); }
+  // On an error path: the whole rows so far, never throws.
+  void abandon() noexcept { file_.abandon(); }
 
  private:
-  CsvWriter& raw(const std::string& s) {
-    if (!line_.empty()) line_ += ',';
-    line_ += s;
+  CsvWriter& raw(std::string_view s) {
+    // A separator before every field but the row's first (an empty first
+    // field is followed by none, as before: no field is ever empty).
+    if (!file_.line_empty()) file_.append(',');
+    file_.append(s);
     return *this;
   }
-  std::ofstream out_;
-  std::string line_;
+  LineFile file_;
 };
 
 // "r_x_m,r_y_m,r_z_m" for xyz("r", "m").
