@@ -12,9 +12,9 @@
 #include <array>
 #include <cerrno>
 #include <system_error>
-#include <thread>
 
 #include "common/error.h"
+#include "common/interrupt.h"
 
 namespace rvd::link {
 
@@ -60,6 +60,9 @@ bool wait_ready(int fd, short events, Clock::time_point deadline, const std::str
     if (r < 0 && errno != EINTR) {
       throw RuntimeError("link tcp: poll failed " + context + " (" + error_text(errno) + ")");
     }
+    // A signal that asks the program to stop ends the wait (Interrupted);
+    // any other only wakes it.
+    if (r < 0) throw_if_interrupted(context);
     if (r == 0 && left == 0) return false;
     // Otherwise interrupted or woken early: wait for the time left.
   }
@@ -179,7 +182,11 @@ std::size_t TcpConnection::receive_until(std::span<std::uint8_t> buffer,
       throw RuntimeError("link tcp: " + peer_ + " closed the connection while we waited for " +
                          std::string(what));
     }
-    if (errno == EINTR) continue;
+    if (errno == EINTR) {
+      // SO_RCVTIMEO makes recv() return EINTR on any handled signal.
+      if (interrupt_requested()) throw_if_interrupted("waiting for " + std::string(what));
+      continue;
+    }
     if (errno == EAGAIN || errno == EWOULDBLOCK) {
       if (!wait_ready(fd_, POLLIN, deadline, "waiting for " + std::string(what))) {
         throw RuntimeError("link tcp: timed out after " + ms_text(timeout) + " waiting for " +
@@ -327,7 +334,12 @@ TcpConnection tcp_connect(const std::string& host, std::uint16_t port, Millis ti
     }
     const auto left = deadline - Clock::now();
     if (left <= Clock::duration::zero()) break;
-    std::this_thread::sleep_for(std::min<Clock::duration>(left, Millis(20)));
+    // poll() as a sleep: a signal ends it with EINTR, where sleep_for would
+    // sleep on.
+    const auto pause = std::chrono::ceil<Millis>(std::min<Clock::duration>(left, Millis(20)));
+    if (::poll(nullptr, 0, static_cast<int>(pause.count())) < 0 && errno == EINTR) {
+      throw_if_interrupted("connecting to " + target);
+    }
   }
   throw RuntimeError("link tcp: could not connect to " + target + " within " + ms_text(timeout) +
                      " (last error: " + error_text(last_error) + ")");
