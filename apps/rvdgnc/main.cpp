@@ -2,7 +2,8 @@
 // as the simulator (for its GncParams and the log period), connects to
 // `rvdsim serve`, checks that both run the same scenario (the handshake of
 // docs/link.md) and answers every step until the simulator's bye, writing
-// gnc.csv into the run folder.
+// gnc.csv (and nav.csv) into the run folder, which the simulator prepared:
+// rvdgnc never clears a folder.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "mission/gnc_endpoint.h"
 #include "mission/scenario.h"
 
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
                  "seconds to keep trying to connect (the simulator may start later)")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
+  rvd::install_interrupt_handlers();
 
   try {
     rvd::GncClientOptions o;
@@ -75,6 +78,13 @@ int main(int argc, char** argv) {
   } catch (const rvd::ConfigError& e) {
     std::fprintf(stderr, "rvdgnc: %s\n", e.what());
     return 2;
+  } catch (const rvd::Interrupted& e) {
+    // The simulator sees the connection close and stops too.
+    std::fprintf(stderr, "rvdgnc: %s\n", e.what());
+    return e.exit_code();
+  } catch (const rvd::IoError& e) {
+    std::fprintf(stderr, "rvdgnc: error: %s\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rvdgnc: error: %s\n", e.what());
     return 1;

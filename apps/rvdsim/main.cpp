@@ -16,11 +16,13 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "link/tcp.h"
 #include "mission/campaign.h"
 #include "mission/compare.h"
 #include "mission/link_run.h"
 #include "mission/run.h"
+#include "mission/run_folder.h"
 #include "mission/scenario.h"
 
 namespace {
@@ -75,8 +77,9 @@ int make_plots(const std::string& dir) {
   return 0;
 }
 
-// Runs a command's body and maps its errors to the exit codes: 2 for a
-// configuration error, 1 for any other, each as one line on stderr.
+// Runs a command's body and maps its errors to the exit codes (README):
+// 2 for a configuration error, 4 for an output that could not be written,
+// 128 + N for signal N, 1 for any other, each as one line on stderr.
 template <class Body>
 int with_exit_codes(Body&& body) {
   try {
@@ -84,6 +87,12 @@ int with_exit_codes(Body&& body) {
   } catch (const rvd::ConfigError& e) {
     std::fprintf(stderr, "rvdsim: %s\n", e.what());
     return 2;
+  } catch (const rvd::Interrupted& e) {
+    std::fprintf(stderr, "rvdsim: %s\n", e.what());
+    return e.exit_code();
+  } catch (const rvd::IoError& e) {
+    std::fprintf(stderr, "rvdsim: error: %s\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rvdsim: error: %s\n", e.what());
     return 1;
@@ -193,6 +202,7 @@ int main(int argc, char** argv) {
                "do not make propellant.png and contact.png (tools/plot_campaign.py)");
 
   CLI11_PARSE(app, argc, argv);
+  rvd::install_interrupt_handlers();
 
   if (compare->parsed()) {
     return with_exit_codes([&] {
@@ -211,6 +221,9 @@ int main(int argc, char** argv) {
         at = comma + 1;
       }
       if (names.empty()) throw rvd::ConfigError("--laws: no law given");
+      // The comparison's folder, with every law folder in it, is cleared
+      // (or refused) before the first law flies.
+      rvd::prepare_compare_folder(output_dir);
       std::vector<rvd::CompareEntry> entries;
       for (const std::string& law : names) {
         std::vector<std::string> o = base;
@@ -278,7 +291,7 @@ int main(int argc, char** argv) {
     });
   }
 
-  try {
+  return with_exit_codes([&] {
     const rvd::Scenario scenario = rvd::load_scenario(scenario_file, overrides);
     if (output_dir.empty()) {
       output_dir = "out/" + std::filesystem::path(scenario_file).stem().string();
@@ -294,6 +307,8 @@ int main(int argc, char** argv) {
       return rc;
     }
     if (serve->parsed()) {
+      // A folder that cannot be used is refused before a client is invited.
+      rvd::prepare_run_folder(output_dir);
       rvd::link::TcpServer server(static_cast<std::uint16_t>(port));
       // One parsable line, flushed at once: a script or test starting the
       // client reads the port from it.
@@ -303,12 +318,6 @@ int main(int argc, char** argv) {
       print_summary("serve", result, output_dir);
       return 0;
     }
-  } catch (const rvd::ConfigError& e) {
-    std::fprintf(stderr, "rvdsim: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rvdsim: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

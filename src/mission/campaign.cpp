@@ -29,6 +29,8 @@
 #include <thread>
 
 #include "common/error.h"
+#include "common/interrupt.h"
+#include "common/line_file.h"
 #include "common/rng.h"
 #include "common/rotation.h"
 
@@ -497,18 +499,15 @@ std::string run_folder_name(std::int64_t index) {
 
 namespace {
 
+// A file of a run folder still under its temporary name (the folder is
+// renamed when complete): written and closed, checked (IoError).
 void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw RuntimeError("cannot write " + file.string());
+  write_file(file, text);
 }
 
 // Write to a temporary name, then rename: readers never see half a file.
 void write_atomically(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp." + std::to_string(::getpid());
-  write_text(tmp, text);
-  fs::rename(tmp, file);
+  write_file_atomically(file, text);
 }
 
 bool run_finished(const fs::path& runs_dir, std::int64_t index) {
@@ -574,6 +573,9 @@ RunFiles execute_run(const Campaign& c, std::int64_t index) {
     f.wall_time_s = r.wall_time_s;
   } catch (const ConfigError& e) {
     f.summary = failed_summary(c, draw, "invalid scenario", e.what());
+  } catch (const Interrupted&) {
+    // Not a result of the run: it is not stored, and a resume flies it.
+    throw;
   } catch (const std::exception& e) {
     f.summary = failed_summary(c, draw, "error", e.what());
   }
@@ -712,7 +714,9 @@ Flown fly(const Campaign& c, const fs::path& runs_dir, int jobs,
   std::exception_ptr error;
   Flown flown;
   auto worker = [&] {
-    while (!stop) {
+    // A signal stops the dispatch of new runs; the runs in flight stop at
+    // their next step (run_mission), are not stored, and a resume flies them.
+    while (!stop && !interrupt_requested()) {
       try {
         const std::optional<std::int64_t> i = next();
         if (!i) return;
@@ -739,7 +743,23 @@ Flown fly(const Campaign& c, const fs::path& runs_dir, int jobs,
     for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
   }
-  if (error) std::rethrow_exception(error);
+  const int signal = interrupt_signal();
+  bool interrupted = signal != 0;
+  if (error) {
+    try {
+      std::rethrow_exception(error);
+    } catch (const Interrupted&) {
+      interrupted = true;
+    } catch (...) {
+      if (!interrupted) throw;
+    }
+  }
+  if (interrupted) {
+    throw Interrupted(signal, "interrupted by " + signal_name(signal) + " after " +
+                                  std::to_string(flown.ran) +
+                                  " runs of this session; the runs not finished are flown again "
+                                  "by the same command");
+  }
   return flown;
 }
 
@@ -808,7 +828,7 @@ CampaignOutcome run_campaign_ranks(const Campaign& c, const CampaignOptions& o, 
     std::size_t k = 0;
     auto take = [&]() -> std::optional<std::int64_t> {
       std::lock_guard<std::mutex> lock(mutex);
-      if (k >= plan.todo.size()) return std::nullopt;
+      if (k >= plan.todo.size() || interrupt_requested()) return std::nullopt;
       return plan.todo[k++];
     };
     Flown local;
@@ -891,9 +911,14 @@ CampaignOutcome run_campaign_mpi(const Campaign& c, const CampaignOptions& o) {
     return out;
   } catch (const std::exception& e) {
     // The other ranks would wait for this one for ever: stop them all.
+    const bool config = dynamic_cast<const ConfigError*>(&e) != nullptr;
+    const auto* interrupted = dynamic_cast<const Interrupted*>(&e);
     std::fprintf(stderr, "rvdsim: %s%s (MPI rank %d)\n",
-                 dynamic_cast<const ConfigError*>(&e) ? "" : "error: ", e.what(), rank);
-    MPI_Abort(MPI_COMM_WORLD, dynamic_cast<const ConfigError*>(&e) ? 2 : 1);
+                 config || interrupted ? "" : "error: ", e.what(), rank);
+    MPI_Abort(MPI_COMM_WORLD, config        ? 2
+                              : interrupted ? interrupted->exit_code()
+                              : dynamic_cast<const IoError*>(&e) != nullptr ? 4
+                                                                            : 1);
   }
   return {};
 }
@@ -990,7 +1015,7 @@ class H5Writer {
     H5Pset_obj_track_times(gcpl_, 0);
     H5Pset_obj_track_times(dcpl_, 0);
     file_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, fcpl_, H5P_DEFAULT);
-    if (file_ < 0) throw RuntimeError("cannot create " + file);
+    if (file_ < 0) throw IoError(file + ": cannot create the HDF5 file");
   }
   ~H5Writer() {
     if (file_ >= 0) H5Fclose(file_);
@@ -1092,7 +1117,11 @@ void write_hdf5(const Campaign& c, const fs::path& output_dir, const nlohmann::o
     }
     H5Gclose(t);
   }
-  fs::rename(tmp, final_file);
+  std::error_code ec;
+  fs::rename(tmp, final_file, ec);
+  if (ec)
+    throw IoError(final_file.string() + ": cannot rename the temporary file to it (" +
+                  ec.message() + ")");
 }
 #endif
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/line_file.h"
 
 namespace rvd {
 namespace {
@@ -216,10 +216,9 @@ void write_comparison(const std::string& dir, const std::vector<CompareEntry>& e
     run["phase_accuracy"] = acc;
     j["runs"].push_back(run);
   }
+  // Each table whole or not at all (a temporary name, then a rename).
   auto write = [&](const char* name, const std::string& text) {
-    std::ofstream out(fs::path(dir) / name, std::ios::binary | std::ios::trunc);
-    if (!out) throw RuntimeError((fs::path(dir) / name).string() + ": cannot open for writing");
-    out << text;
+    write_file_atomically(fs::path(dir) / name, text);
   };
   write("compare.md", md + phases_md);
   write("compare.csv", csv);

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "gnc/housekeeping.h"
 
 namespace rvd {
@@ -55,6 +56,10 @@ GncAnswer FlightSoftwareHost::step(const SensorFrame& frame) {
 
 void FlightSoftwareHost::finish(Ticks final_tick) {
   log_.finish(final_tick, fsw_.telemetry());
+}
+
+void FlightSoftwareHost::abandon() noexcept {
+  log_.abandon();
 }
 
 // --- InProcessGnc ------------------------------------------------------------
@@ -205,34 +210,54 @@ Ticks run_flight_software_client(const Scenario& s, const GncClientOptions& o) {
   FlightSoftwareHost host(s, o.output_dir);
   link::SensorFrameAssembler assembler(identity.step_s);
   Ticks steps = 0;
-  for (;;) {
-    const link::Packet p = link::receive_packet(c, rx, o.link.timeout,
-                                                steps == 0 ? "the first step" : "the next step");
-    if (p.apid == link::apid::kBye) {
-      const link::Bye bye = link::read_bye(p);
-      if (bye.reason == link::ByeReason::kAborted) {
-        c.close_gracefully(o.link.timeout);
-        throw SimulatorAborted("the simulator aborted the run at tick " +
-                               std::to_string(bye.final_tick));
+  Ticks last_tick = 0;
+  try {
+    for (;;) {
+      // A signal that came while this side was busy (a wait it interrupts
+      // reports it itself, tcp.cpp).
+      if (o.stop_on_interrupt && interrupt_requested()) {
+        throw_if_interrupted("answering step " + std::to_string(steps));
       }
-      host.finish(bye.final_tick);
-      rx.finish();
-      c.close_gracefully(o.link.timeout);
-      return steps;
+      const link::Packet p = link::receive_packet(c, rx, o.link.timeout,
+                                                  steps == 0 ? "the first step" : "the next step");
+      if (p.apid == link::apid::kBye) {
+        const link::Bye bye = link::read_bye(p);
+        if (bye.reason == link::ByeReason::kAborted) {
+          // The log is closed on its last whole row before the simulator
+          // sees this side close (it writes its summary after that).
+          host.abandon();
+          c.close_gracefully(o.link.timeout);
+          throw SimulatorAborted("the simulator aborted the run at tick " +
+                                 std::to_string(bye.final_tick));
+        }
+        host.finish(bye.final_tick);
+        rx.finish();
+        c.close_gracefully(o.link.timeout);
+        return steps;
+      }
+      const std::optional<SensorFrame> frame = assembler.add(p);
+      if (!frame) continue;
+      last_tick = frame->tick;
+      const GncAnswer a = host.step(*frame);
+      for (const GncEvent& e : a.events) {
+        std::string text = e.text;
+        if (text.size() > link::kMaxEventTextBytes) text.resize(link::kMaxEventTextBytes);
+        link::write_gnc_event(tx, link::GncEventMessage{frame->tick, text}, identity.step_s);
+      }
+      write_gnc_housekeeping(tx, a.telemetry, identity.step_s);
+      link::write_command_answer(tx, a.command, identity.step_s);
+      c.send_all(tx.pending(), o.link.timeout, "the answer");
+      tx.clear();
+      ++steps;
     }
-    const std::optional<SensorFrame> frame = assembler.add(p);
-    if (!frame) continue;
-    const GncAnswer a = host.step(*frame);
-    for (const GncEvent& e : a.events) {
-      std::string text = e.text;
-      if (text.size() > link::kMaxEventTextBytes) text.resize(link::kMaxEventTextBytes);
-      link::write_gnc_event(tx, link::GncEventMessage{frame->tick, text}, identity.step_s);
-    }
-    write_gnc_housekeeping(tx, a.telemetry, identity.step_s);
-    link::write_command_answer(tx, a.command, identity.step_s);
-    c.send_all(tx.pending(), o.link.timeout, "the answer");
-    tx.clear();
-    ++steps;
+  } catch (const Interrupted& e) {
+    // Stopped by a signal: the log ends on its last whole row, and the
+    // simulator reads an orderly end of the connection (not a reset).
+    host.abandon();
+    c.close_gracefully(kAbortWait);
+    throw Interrupted(e.signal(), "interrupted by " + signal_name(e.signal()) + " after tick " +
+                                      std::to_string(last_tick) + " (" + std::to_string(steps) +
+                                      " steps answered)");
   }
 }
 

@@ -64,6 +64,7 @@ class FlightSoftwareHost {
 
   GncAnswer step(const SensorFrame& frame);
   void finish(Ticks final_tick);  // the last gnc.csv row; closes the log
+  void abandon() noexcept;        // the run stopped: the log's rows so far, closed
 
  private:
   FlightSoftware fsw_;
@@ -77,7 +78,7 @@ class InProcessGnc final : public GncEndpoint {
   void request(const SensorFrame& frame) override;
   GncAnswer answer() override;
   void finish(Ticks final_tick) override;
-  void abort(Ticks) noexcept override {}
+  void abort(Ticks) noexcept override { host_.abandon(); }
 
  private:
   FlightSoftwareHost host_;
@@ -128,13 +129,19 @@ class RemoteGnc final : public GncEndpoint {
 // The flight software's end (rvdgnc, and the thread of rvdsim run --link
 // tcp): connects, answers the handshake with link_identity(s) and stops if
 // the simulator's differs, then answers every step until the bye. gnc.csv
-// goes to output_dir (empty: none). Throws RuntimeError on any link problem,
-// and SimulatorAborted when the simulator ends the run with an abort bye.
+// (and nav.csv) go to output_dir (empty: none), which is never cleared: the
+// simulator owns the folder. Throws RuntimeError on any link problem,
+// SimulatorAborted when the simulator ends the run with an abort bye, and
+// Interrupted on a signal (when stop_on_interrupt).
 struct GncClientOptions {
   std::string host = "127.0.0.1";
   std::uint16_t port = 0;
   std::string output_dir;
   LinkOptions link;
+  // rvdgnc stops on SIGINT/SIGTERM/SIGHUP (the simulator then sees the
+  // connection close). In the thread of `rvdsim run --link tcp` the
+  // simulator's side decides and ends the flight software with its bye.
+  bool stop_on_interrupt = true;
 };
 
 class SimulatorAborted : public RuntimeError {

@@ -33,6 +33,11 @@ void GncLog::finish(Ticks final_tick, const GncTelemetry& g) {
   if (nav_csv_.is_open()) nav_csv_.close();
 }
 
+void GncLog::abandon() noexcept {
+  csv_.abandon();
+  nav_csv_.abandon();
+}
+
 void GncLog::row(double time_s, const GncTelemetry& g) {
   csv_.field(time_s)
       .field(phase_names_.at(static_cast<std::size_t>(g.phase)))

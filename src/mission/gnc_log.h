@@ -27,8 +27,11 @@ class GncLog {
   // on the log period.
   void step(const SensorFrame& frame, const GncTelemetry& g);
   // The run ended at final_tick (the state after the last step): the last
-  // row, then the file is closed.
+  // row, then the files are closed (checked: IoError).
   void finish(Ticks final_tick, const GncTelemetry& g);
+  // The run stopped on an error or a signal: the rows so far, no last row,
+  // files closed; never throws.
+  void abandon() noexcept;
 
  private:
   void row(double time_s, const GncTelemetry& g);

@@ -6,17 +6,19 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "common/error.h"
+#include "common/interrupt.h"
+#include "common/line_file.h"
 #include "common/rotation.h"
 #include "gnc/flight_software.h"
 #include "link/status.h"
 #include "mission/csv_writer.h"
 #include "mission/gnc_endpoint.h"
+#include "mission/run_folder.h"
 #include "sim/world.h"
 
 namespace rvd {
@@ -65,8 +67,12 @@ NavError nav_error(const NavSolution& nav, const TruthState& t) {
 class AbortOnUnwind {
  public:
   AbortOnUnwind(GncEndpoint& gnc, const World& world) : gnc_(gnc), world_(world) {}
-  ~AbortOnUnwind() {
+  ~AbortOnUnwind() { fire(); }
+  // Now, on an error path: the peer stops (and closes its logs) before the
+  // summary is written.
+  void fire() noexcept {
     if (armed_) gnc_.abort(world_.truth().tick);
+    armed_ = false;
   }
   void disarm() { armed_ = false; }
 
@@ -96,9 +102,83 @@ void NavErrorStats::finish() {
   attitude_rms_deg = std::sqrt(attitude_rms_deg / n);
 }
 
+namespace {
+
+// How a run that did not complete ended, from the exception that ended it.
+struct AbnormalEnd {
+  enum class Kind { kInterrupted, kIo, kConfig, kOther };
+  Kind kind = Kind::kOther;
+  std::string end_reason;  // "interrupted", "io_error", "error"
+  std::string message;     // the summary's "error"
+  int signal = 0;
+};
+
+AbnormalEnd abnormal_end(const std::exception_ptr& error, double t_s) {
+  AbnormalEnd a;
+  try {
+    std::rethrow_exception(error);
+  } catch (const Interrupted& e) {
+    char t[64];
+    std::snprintf(t, sizeof t, "%.2f", t_s);
+    a = {AbnormalEnd::Kind::kInterrupted, "interrupted",
+         "interrupted by " + signal_name(e.signal()) + " at t = " + t + " s", e.signal()};
+  } catch (const IoError& e) {
+    a = {AbnormalEnd::Kind::kIo, "io_error", e.what(), 0};
+  } catch (const ConfigError& e) {
+    a = {AbnormalEnd::Kind::kConfig, "error", e.what(), 0};
+  } catch (const std::exception& e) {
+    a = {AbnormalEnd::Kind::kOther, "error", e.what(), 0};
+  } catch (...) {
+    a = {AbnormalEnd::Kind::kOther, "error", "unknown error", 0};
+  }
+  return a;
+}
+
+}  // namespace
+
+void end_run_abnormally(const Scenario& s, const std::string& output_dir, RunResult result,
+                        const std::exception_ptr& error) {
+  const AbnormalEnd a = abnormal_end(error, result.sim_time_s);
+  result.end_reason = a.end_reason;
+  result.error = a.message;
+  std::string not_written;
+  if (!output_dir.empty()) {
+    try {
+      const std::filesystem::path dir(output_dir);
+      std::filesystem::create_directories(dir);
+      write_file_atomically(dir / "scenario.yaml", s.resolved_yaml + "\n");
+      write_file_atomically(dir / "summary.json", summary_json(s, result));
+    } catch (const std::exception& e) {
+      // Where the disk is too full even for the summary, the message (one
+      // line on stderr) says both.
+      not_written = std::string("; no summary.json written: ") + e.what();
+    }
+  }
+  if (a.kind == AbnormalEnd::Kind::kInterrupted) {
+    throw Interrupted(a.signal, a.message + not_written);
+  }
+  if (not_written.empty()) std::rethrow_exception(error);
+  switch (a.kind) {
+    case AbnormalEnd::Kind::kIo:
+      throw IoError(a.message + not_written);
+    case AbnormalEnd::Kind::kConfig:
+      throw ConfigError(a.message + not_written);
+    default:
+      throw RuntimeError(a.message + not_written);
+  }
+}
+
 RunResult run_mission(const Scenario& s, const RunOptions& options) {
-  InProcessGnc gnc(s, options.output_dir);
-  return run_mission(s, options, gnc);
+  // The folder is prepared before anything opens a file in it (the flight
+  // software's log is opened by InProcessGnc's constructor).
+  if (!options.output_dir.empty()) prepare_run_folder(options.output_dir);
+  std::optional<InProcessGnc> gnc;
+  try {
+    gnc.emplace(s, options.output_dir);
+  } catch (...) {
+    end_run_abnormally(s, options.output_dir, RunResult{}, std::current_exception());
+  }
+  return run_mission(s, options, *gnc);
 }
 
 RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint& gnc) {
@@ -120,43 +200,18 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
   const bool write = !options.output_dir.empty();
   CsvWriter truth_csv, sensors_csv;
   const bool log_sensors = s.world.sensors.enabled;
-  std::ofstream events;
+  // events.log: each event is written (one write(2)) as it happens, so the
+  // file holds every event up to the moment a run stops, however it stops.
+  LineFile events;
   const std::filesystem::path dir(options.output_dir);
-  if (write) {
-    std::filesystem::create_directories(dir);
-    std::string wheel_columns;
-    for (int i = 0; i < world.wheel_count(); ++i) {
-      wheel_columns += ",wheel" + std::to_string(i + 1) + "_h_Nms";
-    }
-    truth_csv.open(dir / "truth.csv",
-                   "time_s," + xyz("r_CT_H", "m") + "," + xyz("v_CT_H", "mps") +
-                       ",q_HB_w,q_HB_x,q_HB_y,q_HB_z,roll_deg,pitch_deg,yaw_deg," +
-                       xyz("omega_BN_B", "rad_s") + "," + xyz("wheel_H_B", "Nms") + wheel_columns +
-                       ",mass_kg,propellant_kg," + xyz("force_B", "N") + ",valves_open," +
-                       xyz("disturbance_torque_B", "Nm") + ",sunlit," + xyz("r_TN_N", "m") + "," +
-                       xyz("v_TN_N", "mps") + "," + xyz("r_CN_N", "m") + "," +
-                       xyz("v_CN_N", "mps") + ",target_roll_deg,target_pitch_deg,target_yaw_deg");
-    if (log_sensors) {
-      sensors_csv.open(
-          dir / "sensors.csv",
-          "time_s,gps_status,gps_counter," + xyz("gps_r_E", "m") + "," + xyz("gps_v_E", "mps") +
-              ",gps_time_of_week_s,gps_week,imu_status,imu_counter," +
-              xyz("imu_specific_force_B", "mps2") + "," + xyz("imu_omega_BN_B", "rad_s") +
-              ",star_tracker_status,star_tracker_counter,st_q_NB_w,st_q_NB_x,st_q_NB_y,st_q_NB_z,"
-              "radio_finder_status,radio_finder_counter,radio_finder_range_m,"
-              "radio_finder_azimuth_rad,radio_finder_elevation_rad,lidar_status,lidar_counter,"
-              "lidar_range_m,lidar_azimuth_rad,lidar_elevation_rad,camera_status,camera_counter,"
-              "camera_range_m,camera_azimuth_rad,camera_elevation_rad,camera_roll_rad,"
-              "camera_pitch_rad,camera_yaw_rad");
-    }
-    events.open(dir / "events.log", std::ios::binary | std::ios::trunc);
-    if (!events) throw RuntimeError((dir / "events.log").string() + ": cannot open for writing");
-  }
   auto log_event = [&](double t, const std::string& text) {
     if (!write) return;
     char buf[32];
     std::snprintf(buf, sizeof buf, "%12.2f ", t);
-    events << buf << text << '\n';
+    events.append(buf);
+    events.append(text);
+    events.end_line();
+    events.flush();
   };
 
   const double dt = s.world.step_s;
@@ -178,222 +233,288 @@ RunResult run_mission(const Scenario& s, const RunOptions& options, GncEndpoint&
     result.trajectory.push_back({t.time_s, t.r_CT_H, t.v_CT_H, s.world.chaser.mass_kg - t.mass_kg});
   };
   double phase_start_mass = s.world.chaser.mass_kg;
-  log_event(0.0, std::string("start: phase ") + phase_name(phase));
 
-  // The state before a step and what the actuators did over it; gnc.csv is
-  // the flight software's (GncLog).
-  auto log_row = [&](const TruthState& t, const ActuatorEffort& effort) {
-    if (!write) return;
-    const Vec3 euler = euler321_deg(t.q_HB);
-    truth_csv.field(t.time_s).vec(t.r_CT_H).vec(t.v_CT_H);
-    truth_csv.field(t.q_HB.w()).field(t.q_HB.x()).field(t.q_HB.y()).field(t.q_HB.z());
-    truth_csv.vec(euler).vec(t.omega_BN_B).vec(world.wheels().momentum_B(t.wheel_momentum_Nms));
-    for (int i = 0; i < world.wheel_count(); ++i) truth_csv.field(t.wheel_momentum_Nms[i]);
-    truth_csv.field(t.mass_kg).field(s.world.chaser.mass_kg - t.mass_kg);
-    truth_csv.vec(effort.rcs.force_B).field(effort.valves_open);
-    truth_csv.vec(effort.disturbance_torque_B).field(t.sunlit ? 1.0 : 0.0);
-    truth_csv.vec(t.rv_TN_N.head<3>()).vec(t.rv_TN_N.tail<3>());
-    truth_csv.vec(t.rv_CN_N.head<3>()).vec(t.rv_CN_N.tail<3>());
-    truth_csv.vec(euler321_deg(t.q_HT));
-    truth_csv.end_row();
+  // The result at the end of the flight, however it ended: the phase in
+  // progress closed at the last state, the statistics finished.
+  bool flight_closed = false;
+  auto close_flight = [&] {
+    if (flight_closed) return;
+    flight_closed = true;
+    const TruthState& t_end = world.truth();
+    current.end_s = t_end.time_s;
+    current.propellant_kg = phase_start_mass - t_end.mass_kg;
+    current.end_r_CT_H_m = t_end.r_CT_H;
+    current.end_v_CT_H_mps = t_end.v_CT_H;
+    result.phases.push_back(current);
+    for (PhaseRecord& p : result.phases) p.nav.finish();
+    result.nav_at_s3.finish();
+    result.nav_at_contact.finish();
+    result.sim_time_s = t_end.time_s;
+    result.steps = t_end.tick;
+    result.propellant_kg = world.propellant_used_kg();
   };
 
-  auto log_sensor_row = [&](const SensorFrame& f) {
-    if (!write || !log_sensors) return;
-    auto head = [&](SensorStatus st, std::uint32_t counter) {
-      sensors_csv.field(static_cast<double>(static_cast<int>(st)))
-          .field(static_cast<double>(counter));
-    };
-    sensors_csv.field(f.time_s);
-    head(f.gps.status, f.gps.counter);
-    sensors_csv.vec(f.gps.r_E_m).vec(f.gps.v_E_mps).field(f.gps.time_of_week_s).field(f.gps.week);
-    head(f.imu.status, f.imu.counter);
-    sensors_csv.vec(f.imu.specific_force_B_mps2).vec(f.imu.omega_BN_B_rad_s);
-    head(f.star_tracker.status, f.star_tracker.counter);
-    const Quat& q = f.star_tracker.q_NB;
-    sensors_csv.field(q.w()).field(q.x()).field(q.y()).field(q.z());
-    for (const RangeBearingMessage* m : {&f.radio_finder, &f.lidar}) {
-      head(m->status, m->counter);
-      sensors_csv.field(m->range_m).field(m->azimuth_rad).field(m->elevation_rad);
-    }
-    head(f.camera.status, f.camera.counter);
-    sensors_csv.field(f.camera.range_m).field(f.camera.azimuth_rad).field(f.camera.elevation_rad);
-    sensors_csv.field(f.camera.roll_rad).field(f.camera.pitch_rad).field(f.camera.yaw_rad);
-    sensors_csv.end_row();
-  };
-  // Status changes of each sensor (acquisition, loss) go to events.log.
-  std::array<SensorStatus, 6> last_status{};
-  const char* sensor_names[6] = {"gps", "imu", "star_tracker", "radio_finder", "lidar", "camera"};
-  auto sensor_events = [&](const SensorFrame& f) {
-    const SensorStatus now[6] = {f.gps.status,          f.imu.status,   f.star_tracker.status,
-                                 f.radio_finder.status, f.lidar.status, f.camera.status};
-    for (int i = 0; i < 6; ++i) {
-      if (now[i] != last_status[i]) {
-        log_event(f.time_s, std::string("sensor ") + sensor_names[i] + ": " +
-                                to_string(last_status[i]) + " -> " + to_string(now[i]));
-        last_status[i] = now[i];
+  try {
+    if (write) {
+      std::filesystem::create_directories(dir);
+      std::string wheel_columns;
+      for (int i = 0; i < world.wheel_count(); ++i) {
+        wheel_columns += ",wheel" + std::to_string(i + 1) + "_h_Nms";
       }
+      truth_csv.open(dir / "truth.csv",
+                     "time_s," + xyz("r_CT_H", "m") + "," + xyz("v_CT_H", "mps") +
+                         ",q_HB_w,q_HB_x,q_HB_y,q_HB_z,roll_deg,pitch_deg,yaw_deg," +
+                         xyz("omega_BN_B", "rad_s") + "," + xyz("wheel_H_B", "Nms") +
+                         wheel_columns + ",mass_kg,propellant_kg," + xyz("force_B", "N") +
+                         ",valves_open," + xyz("disturbance_torque_B", "Nm") + ",sunlit," +
+                         xyz("r_TN_N", "m") + "," + xyz("v_TN_N", "mps") + "," +
+                         xyz("r_CN_N", "m") + "," + xyz("v_CN_N", "mps") +
+                         ",target_roll_deg,target_pitch_deg,target_yaw_deg");
+      if (log_sensors) {
+        sensors_csv.open(
+            dir / "sensors.csv",
+            "time_s,gps_status,gps_counter," + xyz("gps_r_E", "m") + "," + xyz("gps_v_E", "mps") +
+                ",gps_time_of_week_s,gps_week,imu_status,imu_counter," +
+                xyz("imu_specific_force_B", "mps2") + "," + xyz("imu_omega_BN_B", "rad_s") +
+                ",star_tracker_status,star_tracker_counter,st_q_NB_w,st_q_NB_x,st_q_NB_y,"
+                "st_q_NB_z,radio_finder_status,radio_finder_counter,radio_finder_range_m,"
+                "radio_finder_azimuth_rad,radio_finder_elevation_rad,lidar_status,lidar_counter,"
+                "lidar_range_m,lidar_azimuth_rad,lidar_elevation_rad,camera_status,camera_counter,"
+                "camera_range_m,camera_azimuth_rad,camera_elevation_rad,camera_roll_rad,"
+                "camera_pitch_rad,camera_yaw_rad");
+      }
+      events.open(dir / "events.log");
     }
-  };
+    log_event(0.0, std::string("start: phase ") + phase_name(phase));
 
-  result.end_reason = "timeout";
-  result.waypoints_H_m.emplace_back("S0", s.world.r0_CT_H_m);
-  // The end of the run after a step, if it ends there: sets the result and
-  // returns the event text, logged after the step's other events.
-  auto check_end = [&]() -> std::optional<std::string> {
-    const PortRelative pr = world.port_relative();
-    const double t_now = world.truth().time_s;
-    if (pr.axial_m <= 0.0) {
-      ContactReport& c = result.contact;
-      c.happened = true;
-      c.time_s = t_now;
-      c.at = pr;
-      c.violations = envelope_violations(pr, s.envelope);
-      c.inside_envelope = c.violations.empty();
-      result.docked = c.inside_envelope;
-      result.end_reason = c.inside_envelope ? "contact" : "contact outside envelope";
-      return std::string("contact: ") + (c.inside_envelope ? "inside" : "OUTSIDE") +
-             " the envelope";
-    }
-    if (world.propellant_exhausted()) {
-      result.end_reason = "propellant exhausted";
-      return result.end_reason;
-    }
-    if (world.truth().r_CT_H.norm() > s.safety.max_range_m) {
-      result.end_reason = "safety: range above safety.max_range_m";
-      return result.end_reason;
-    }
-    if (pr.axial_m < s.safety.corridor_range_m) {
-      const double allowed = s.safety.corridor_radius_m +
-                             pr.axial_m * std::tan(s.safety.corridor_half_angle_deg * kDegToRad);
-      if (pr.lateral_m > allowed) {
-        result.end_reason = "safety: outside the approach corridor";
+    // The state before a step and what the actuators did over it; gnc.csv is
+    // the flight software's (GncLog).
+    auto log_row = [&](const TruthState& t, const ActuatorEffort& effort) {
+      if (!write) return;
+      const Vec3 euler = euler321_deg(t.q_HB);
+      truth_csv.field(t.time_s).vec(t.r_CT_H).vec(t.v_CT_H);
+      truth_csv.field(t.q_HB.w()).field(t.q_HB.x()).field(t.q_HB.y()).field(t.q_HB.z());
+      truth_csv.vec(euler).vec(t.omega_BN_B).vec(world.wheels().momentum_B(t.wheel_momentum_Nms));
+      for (int i = 0; i < world.wheel_count(); ++i) truth_csv.field(t.wheel_momentum_Nms[i]);
+      truth_csv.field(t.mass_kg).field(s.world.chaser.mass_kg - t.mass_kg);
+      truth_csv.vec(effort.rcs.force_B).field(effort.valves_open);
+      truth_csv.vec(effort.disturbance_torque_B).field(t.sunlit ? 1.0 : 0.0);
+      truth_csv.vec(t.rv_TN_N.head<3>()).vec(t.rv_TN_N.tail<3>());
+      truth_csv.vec(t.rv_CN_N.head<3>()).vec(t.rv_CN_N.tail<3>());
+      truth_csv.vec(euler321_deg(t.q_HT));
+      truth_csv.end_row();
+    };
+
+    auto log_sensor_row = [&](const SensorFrame& f) {
+      if (!write || !log_sensors) return;
+      auto head = [&](SensorStatus st, std::uint32_t counter) {
+        sensors_csv.field(static_cast<double>(static_cast<int>(st)))
+            .field(static_cast<double>(counter));
+      };
+      sensors_csv.field(f.time_s);
+      head(f.gps.status, f.gps.counter);
+      sensors_csv.vec(f.gps.r_E_m).vec(f.gps.v_E_mps).field(f.gps.time_of_week_s).field(f.gps.week);
+      head(f.imu.status, f.imu.counter);
+      sensors_csv.vec(f.imu.specific_force_B_mps2).vec(f.imu.omega_BN_B_rad_s);
+      head(f.star_tracker.status, f.star_tracker.counter);
+      const Quat& q = f.star_tracker.q_NB;
+      sensors_csv.field(q.w()).field(q.x()).field(q.y()).field(q.z());
+      for (const RangeBearingMessage* m : {&f.radio_finder, &f.lidar}) {
+        head(m->status, m->counter);
+        sensors_csv.field(m->range_m).field(m->azimuth_rad).field(m->elevation_rad);
+      }
+      head(f.camera.status, f.camera.counter);
+      sensors_csv.field(f.camera.range_m).field(f.camera.azimuth_rad).field(f.camera.elevation_rad);
+      sensors_csv.field(f.camera.roll_rad).field(f.camera.pitch_rad).field(f.camera.yaw_rad);
+      sensors_csv.end_row();
+    };
+    // Status changes of each sensor (acquisition, loss) go to events.log.
+    std::array<SensorStatus, 6> last_status{};
+    const char* sensor_names[6] = {"gps", "imu", "star_tracker", "radio_finder", "lidar", "camera"};
+    auto sensor_events = [&](const SensorFrame& f) {
+      const SensorStatus now[6] = {f.gps.status,          f.imu.status,   f.star_tracker.status,
+                                   f.radio_finder.status, f.lidar.status, f.camera.status};
+      for (int i = 0; i < 6; ++i) {
+        if (now[i] != last_status[i]) {
+          log_event(f.time_s, std::string("sensor ") + sensor_names[i] + ": " +
+                                  to_string(last_status[i]) + " -> " + to_string(now[i]));
+          last_status[i] = now[i];
+        }
+      }
+    };
+
+    result.end_reason = "timeout";
+    result.waypoints_H_m.emplace_back("S0", s.world.r0_CT_H_m);
+    // The end of the run after a step, if it ends there: sets the result and
+    // returns the event text, logged after the step's other events.
+    auto check_end = [&]() -> std::optional<std::string> {
+      const PortRelative pr = world.port_relative();
+      const double t_now = world.truth().time_s;
+      if (pr.axial_m <= 0.0) {
+        ContactReport& c = result.contact;
+        c.happened = true;
+        c.time_s = t_now;
+        c.at = pr;
+        c.violations = envelope_violations(pr, s.envelope);
+        c.inside_envelope = c.violations.empty();
+        result.docked = c.inside_envelope;
+        result.end_reason = c.inside_envelope ? "contact" : "contact outside envelope";
+        return std::string("contact: ") + (c.inside_envelope ? "inside" : "OUTSIDE") +
+               " the envelope";
+      }
+      if (world.propellant_exhausted()) {
+        result.end_reason = "propellant exhausted";
         return result.end_reason;
       }
-    }
-    return std::nullopt;
-  };
-
-  SensorFrame frame = world.sense();
-  if (pipelined) gnc.request(frame);
-  CommandFrame held{};  // pipelined: the last answer's command; first the delay line's fill
-  for (Ticks k = 0; k < end_tick; ++k) {
-    GncAnswer answer;
-    if (pipelined) {
-      world.actuate(held);
-    } else {
-      gnc.request(frame);
-      answer = gnc.answer();
-      world.actuate(answer.command);
-    }
-    // The state the step starts from, for the logs and the phase records,
-    // which need the step's answer (pipelined, it arrives after the step).
-    const TruthState truth_k = world.truth();
-    const ActuatorEffort effort_k = world.effort();
-
-    world.step();
-    result.max_wheel_momentum_Nms = std::max(
-        result.max_wheel_momentum_Nms, world.truth().wheel_momentum_Nms.cwiseAbs().maxCoeff());
-    const std::optional<std::string> end = check_end();
-    const bool more = !end && k + 1 < end_tick;
-    SensorFrame next;
-    if (more) next = world.sense();
-    if (pipelined) {
-      if (more) gnc.request(next);
-      answer = gnc.answer();
-      held = answer.command;
-    }
-
-    for (const GncEvent& e : answer.events) log_event(frame.time_s, "gnc: " + e.text);
-    if (log_sensors) sensor_events(frame);
-
-    const GncTelemetry& g = answer.telemetry;
-    if (g.nav.valid) {
-      // The estimate of this step against the truth it was made for.
-      const NavError e = nav_error(g.nav, truth_k);
-      current.nav.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
-      if (g.phase != phase && phase == before_docking) {
-        result.nav_at_s3.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
+      if (world.truth().r_CT_H.norm() > s.safety.max_range_m) {
+        result.end_reason = "safety: range above safety.max_range_m";
+        return result.end_reason;
       }
-      if (end && result.contact.happened) {
-        result.nav_at_contact.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
-        result.nav_position_error_at_contact_H_m = e.dr_H;
+      if (pr.axial_m < s.safety.corridor_range_m) {
+        const double allowed = s.safety.corridor_radius_m +
+                               pr.axial_m * std::tan(s.safety.corridor_half_angle_deg * kDegToRad);
+        if (pr.lateral_m > allowed) {
+          result.end_reason = "safety: outside the approach corridor";
+          return result.end_reason;
+        }
+      }
+      return std::nullopt;
+    };
+
+    SensorFrame frame = world.sense();
+    if (pipelined) gnc.request(frame);
+    CommandFrame held{};  // pipelined: the last answer's command; first the delay line's fill
+    for (Ticks k = 0; k < end_tick; ++k) {
+      // A signal ends the run between two steps, where the state is whole.
+      if (interrupt_requested()) {
+        throw Interrupted(interrupt_signal(), "interrupted by " + signal_name(interrupt_signal()));
+      }
+      GncAnswer answer;
+      if (pipelined) {
+        world.actuate(held);
+      } else {
+        gnc.request(frame);
+        answer = gnc.answer();
+        world.actuate(answer.command);
+      }
+      // The state the step starts from, for the logs and the phase records,
+      // which need the step's answer (pipelined, it arrives after the step).
+      const TruthState truth_k = world.truth();
+      const ActuatorEffort effort_k = world.effort();
+
+      world.step();
+      result.max_wheel_momentum_Nms = std::max(
+          result.max_wheel_momentum_Nms, world.truth().wheel_momentum_Nms.cwiseAbs().maxCoeff());
+      const std::optional<std::string> end = check_end();
+      const bool more = !end && k + 1 < end_tick;
+      SensorFrame next;
+      if (more) next = world.sense();
+      if (pipelined) {
+        if (more) gnc.request(next);
+        answer = gnc.answer();
+        held = answer.command;
+      }
+
+      for (const GncEvent& e : answer.events) log_event(frame.time_s, "gnc: " + e.text);
+      if (log_sensors) sensor_events(frame);
+
+      const GncTelemetry& g = answer.telemetry;
+      if (g.nav.valid) {
+        // The estimate of this step against the truth it was made for.
+        const NavError e = nav_error(g.nav, truth_k);
+        current.nav.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
+        if (g.phase != phase && phase == before_docking) {
+          result.nav_at_s3.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
+        }
+        if (end && result.contact.happened) {
+          result.nav_at_contact.add(e.dr_H.norm(), e.dv_H.norm(), e.attitude_deg);
+          result.nav_position_error_at_contact_H_m = e.dr_H;
+        }
+      }
+      if (g.phase != phase) {
+        current.end_s = frame.time_s;
+        current.propellant_kg = phase_start_mass - truth_k.mass_kg;
+        current.end_r_CT_H_m = truth_k.r_CT_H;
+        current.end_v_CT_H_mps = truth_k.v_CT_H;
+        result.phases.push_back(current);
+        phase = g.phase;
+        // S1: where the first leg after an initial free drift began.
+        if (phase == 1 && plan.phases[0].maneuver == Maneuver::kFreeDrift) {
+          result.waypoints_H_m.emplace_back("S1", truth_k.r_CT_H);
+        }
+        current = PhaseRecord{};
+        current.name = phase_name(phase);
+        current.start_s = frame.time_s;
+        phase_start_mass = truth_k.mass_kg;
+      }
+      if (k % log_every == 0) {
+        log_row(truth_k, effort_k);
+        log_sensor_row(frame);
+      }
+      if (trajectory_every > 0 && k % trajectory_every == 0) record_sample(truth_k);
+
+      // Delta-V: propellant-equivalent (each thruster's |F_i| / m, what the
+      // ideal plan of thesis §3.1.1 counts axis by axis) and net (|sum F| / m).
+      const double m = truth_k.mass_kg;
+      const double dv = effort_k.rcs.thrust_sum_N / m * dt;
+      const double dv_net = effort_k.rcs.force_B.norm() / m * dt;
+      current.delta_v_mps += dv;
+      current.delta_v_net_mps += dv_net;
+      result.delta_v_mps += dv;
+      result.delta_v_net_mps += dv_net;
+
+      if (end) {
+        log_event(world.truth().time_s, *end);
+        break;
+      }
+      frame = next;
+    }
+    close_flight();
+    const TruthState& t_end = world.truth();
+    if (write) log_row(t_end, world.effort());
+    if (trajectory_every > 0) record_sample(t_end);
+    log_event(t_end.time_s, "end: " + result.end_reason);
+    gnc.finish(t_end.tick);
+    abort_on_unwind.disarm();
+
+    // The plan's named waypoints; the docking line's is the target port.
+    for (const PlanPhase& p : plan.phases) {
+      if (p.waypoint.empty()) continue;
+      result.waypoints_H_m.emplace_back(p.waypoint,
+                                        p.docking ? s.world.ports.target_port_T_m : p.target_H_m);
+    }
+    result.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (write) {
+      truth_csv.close();
+      if (log_sensors) sensors_csv.close();
+      events.close();
+      // summary.json last: its presence says the run folder is complete.
+      write_file_atomically(dir / "scenario.yaml", s.resolved_yaml + "\n");
+      write_file_atomically(dir / "summary.json", summary_json(s, result));
+    }
+    return result;
+  } catch (...) {
+    const std::exception_ptr error = std::current_exception();
+    // The flight software stops first (and closes its logs), then this
+    // side's logs are closed on their last whole line.
+    abort_on_unwind.fire();
+    close_flight();
+    result.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    truth_csv.abandon();
+    sensors_csv.abandon();
+    if (write && events.is_open()) {
+      try {
+        const AbnormalEnd a = abnormal_end(error, result.sim_time_s);
+        log_event(result.sim_time_s, "end: " + a.end_reason + " (" + a.message + ")");
+      } catch (...) {
+        // The disk may be full: the summary (or stderr) says why.
       }
     }
-    if (g.phase != phase) {
-      current.end_s = frame.time_s;
-      current.propellant_kg = phase_start_mass - truth_k.mass_kg;
-      current.end_r_CT_H_m = truth_k.r_CT_H;
-      current.end_v_CT_H_mps = truth_k.v_CT_H;
-      result.phases.push_back(current);
-      phase = g.phase;
-      // S1: where the first leg after an initial free drift began.
-      if (phase == 1 && plan.phases[0].maneuver == Maneuver::kFreeDrift) {
-        result.waypoints_H_m.emplace_back("S1", truth_k.r_CT_H);
-      }
-      current = PhaseRecord{};
-      current.name = phase_name(phase);
-      current.start_s = frame.time_s;
-      phase_start_mass = truth_k.mass_kg;
-    }
-    if (k % log_every == 0) {
-      log_row(truth_k, effort_k);
-      log_sensor_row(frame);
-    }
-    if (trajectory_every > 0 && k % trajectory_every == 0) record_sample(truth_k);
-
-    // Delta-V: propellant-equivalent (each thruster's |F_i| / m, what the
-    // ideal plan of thesis §3.1.1 counts axis by axis) and net (|sum F| / m).
-    const double m = truth_k.mass_kg;
-    const double dv = effort_k.rcs.thrust_sum_N / m * dt;
-    const double dv_net = effort_k.rcs.force_B.norm() / m * dt;
-    current.delta_v_mps += dv;
-    current.delta_v_net_mps += dv_net;
-    result.delta_v_mps += dv;
-    result.delta_v_net_mps += dv_net;
-
-    if (end) {
-      log_event(world.truth().time_s, *end);
-      break;
-    }
-    frame = next;
+    events.abandon();
+    end_run_abnormally(s, options.output_dir, std::move(result), error);
   }
-  const TruthState& t_end = world.truth();
-  current.end_s = t_end.time_s;
-  current.propellant_kg = phase_start_mass - t_end.mass_kg;
-  current.end_r_CT_H_m = t_end.r_CT_H;
-  current.end_v_CT_H_mps = t_end.v_CT_H;
-  result.phases.push_back(current);
-  for (PhaseRecord& p : result.phases) p.nav.finish();
-  result.nav_at_s3.finish();
-  result.nav_at_contact.finish();
-  if (write) log_row(t_end, world.effort());
-  if (trajectory_every > 0) record_sample(t_end);
-  log_event(t_end.time_s, "end: " + result.end_reason);
-  gnc.finish(t_end.tick);
-  abort_on_unwind.disarm();
-
-  // The plan's named waypoints; the docking line's is the target port.
-  for (const PlanPhase& p : plan.phases) {
-    if (p.waypoint.empty()) continue;
-    result.waypoints_H_m.emplace_back(p.waypoint,
-                                      p.docking ? s.world.ports.target_port_T_m : p.target_H_m);
-  }
-  result.sim_time_s = t_end.time_s;
-  result.steps = t_end.tick;
-  result.propellant_kg = world.propellant_used_kg();
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  if (write) {
-    truth_csv.close();
-    if (log_sensors) sensors_csv.close();
-    events.close();
-    std::ofstream summary(dir / "summary.json", std::ios::binary | std::ios::trunc);
-    summary << summary_json(s, result);
-    std::ofstream scenario(dir / "scenario.yaml", std::ios::binary | std::ios::trunc);
-    scenario << s.resolved_yaml << '\n';
-  }
-  return result;
 }
 
 std::string summary_json(const Scenario& s, const RunResult& r) {
@@ -402,6 +523,8 @@ std::string summary_json(const Scenario& s, const RunResult& r) {
   j["seed"] = s.run.seed;
   j["docked"] = r.docked;
   j["end_reason"] = r.end_reason;
+  // Only a run that did not complete has it (normal runs keep their bytes).
+  if (!r.error.empty()) j["error"] = r.error;
   j["propellant_kg"] = r.propellant_kg;
   j["delta_v_mps"] = r.delta_v_mps;
   j["delta_v_net_mps"] = r.delta_v_net_mps;

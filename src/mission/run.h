@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,11 @@ struct ContactReport {
 
 struct RunResult {
   bool docked = false;
-  std::string end_reason;  // "contact", "contact outside envelope", "timeout", "safety: ..."
+  // "contact", "contact outside envelope", "timeout", "propellant exhausted",
+  // "safety: ..."; for a run that did not complete "interrupted", "io_error"
+  // or "error", with `error` the message.
+  std::string end_reason;
+  std::string error;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double propellant_kg = 0.0;
@@ -89,11 +94,30 @@ struct RunOptions {
 
 class GncEndpoint;
 
-// The flight software in this process.
+// The flight software in this process. The run folder (options.output_dir)
+// is prepared first (mission/run_folder.h: created, or cleared of an
+// earlier run's outputs; ConfigError if it holds anything else).
+//
+// A run that cannot complete (an error, an output that cannot be written,
+// SIGINT/SIGTERM/SIGHUP between two steps) still leaves a whole folder:
+// every log ends on its last whole line, events.log holds the events up to
+// the stop, and summary.json (written last, through a temporary name) has
+// the result so far with end_reason "error", "io_error" or "interrupted"
+// and "error" the message; then the exception is rethrown (Interrupted
+// with the simulation time of the stop for a signal).
 RunResult run_mission(const Scenario& scenario, const RunOptions& options);
 // The flight software behind an endpoint; the endpoint is finished (or
-// aborted, when this throws) on return.
+// aborted, when this throws) on return. The caller has prepared the folder
+// (before the flight software opened its log there).
 RunResult run_mission(const Scenario& scenario, const RunOptions& options, GncEndpoint& gnc);
+
+// The end of a run that stopped on `error` with `result` so far (empty for
+// a run that never started): summary.json and scenario.yaml as above into
+// output_dir (none when empty), then throws: Interrupted with the time of
+// the stop for a signal, else the original exception, or one of its kind
+// with "; no summary.json written: <why>" appended when even that failed.
+[[noreturn]] void end_run_abnormally(const Scenario& scenario, const std::string& output_dir,
+                                     RunResult result, const std::exception_ptr& error);
 
 // summary.json text for a result.
 std::string summary_json(const Scenario& scenario, const RunResult& result);

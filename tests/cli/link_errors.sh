@@ -49,10 +49,12 @@ rc=0
 wait "$serve_pid" || rc=$?
 one_line 1 "^rvdsim: error: link tcp: (127\.0\.0\.1:[0-9]+ closed the connection while we waited for the answer for tick [0-9]+|connection to 127\.0\.0\.1:[0-9]+ lost while (waiting for the answer for tick [0-9]+|sending sensor messages) \(.*\))" "$dir/s2.err" $rc
 for f in truth.csv sensors.csv; do check_csv "$dir/k/$f"; done
-[ ! -e "$dir/k/summary.json" ] || { echo "summary.json of an incomplete run"; exit 1; }
+# The summary says why the run did not complete (the result so far).
+grep -q '"end_reason": "error",' "$dir/k/summary.json" || { echo "no error summary"; exit 1; }
 
 # The simulator killed in the middle: the flight software stops with a
-# complete gnc.csv.
+# complete gnc.csv, and no summary.json claims anything (SIGKILL cannot be
+# caught; the folder was cleared when the run started).
 start_serve "$dir/s3.out" "$dir/s3.err" timeout -s KILL 1 "$rvdsim" serve "$nominal" -o "$dir/j" \
   --port 0 --timeout 5 --set sim.duration_s=20000
 rc=0
@@ -61,4 +63,5 @@ timeout 60 "$rvdgnc" --connect "127.0.0.1:$port" "$nominal" -o "$dir/j" --timeou
 wait "$serve_pid" || true
 one_line 1 "^rvdgnc: error: link tcp: (127\.0\.0\.1:[0-9]+ closed the connection while we waited for the next step|connection to .* lost while)" "$dir/g3.err" $rc
 check_csv "$dir/j/gnc.csv"
+[ ! -e "$dir/j/summary.json" ] || { echo "summary.json after SIGKILL"; exit 1; }
 echo "ok: link errors end both programs cleanly"

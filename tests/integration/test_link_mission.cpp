@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <future>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
@@ -233,7 +234,18 @@ std::string simulator_error(const std::function<void(FakeFlightSoftware&)>& fake
     expect_complete_csv(dir / "truth.csv");
     expect_complete_csv(dir / "sensors.csv");
     EXPECT_EQ(slurp(dir / "events.log").back(), '\n');
-    EXPECT_EQ(std::filesystem::exists(dir / "summary.json"), completes);
+  }
+  // A summary in every case: the result, or why there is none.
+  if (std::filesystem::exists(dir / "summary.json")) {
+    const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
+    if (completes) {
+      EXPECT_FALSE(j.contains("error"));
+    } else {
+      EXPECT_EQ(j["end_reason"], "error");
+      EXPECT_EQ(j["error"], error);
+    }
+  } else {
+    ADD_FAILURE() << "no summary.json";
   }
   std::filesystem::remove_all(dir);
   return error;
