@@ -4,15 +4,22 @@
 // alone, a TCP server for a flight-software client such as rvdgnc
 // (docs/link.md); `rvdsim compare SCENARIO --laws a,b` flies the scenario once
 // per guidance law and writes a comparison table and plots.
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "common/error.h"
@@ -24,6 +31,8 @@
 #include "mission/run.h"
 #include "mission/run_folder.h"
 #include "mission/scenario.h"
+
+extern char** environ;
 
 namespace {
 
@@ -49,10 +58,58 @@ void print_summary(const char* command, const rvd::RunResult& r, const std::stri
   if (!dir.empty()) std::printf("  run folder        %s (summary.json)\n", dir.c_str());
 }
 
+// The command line of a tool as it would be typed (for the message only:
+// nothing goes through a shell).
+std::string shown_command(const std::vector<std::string>& argv) {
+  std::string text;
+  for (const std::string& a : argv) {
+    if (!text.empty()) text += ' ';
+    const bool plain = !a.empty() && a.find_first_not_of(
+                                         "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMN"
+                                         "OPQRSTUVWXYZ0123456789-_./=:,+") == std::string::npos;
+    if (plain) {
+      text += a;
+      continue;
+    }
+    text += '\'';
+    for (const char c : a) text += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    text += '\'';
+  }
+  return text;
+}
+
+// Runs argv[0] with the arguments argv (no shell: a path is passed as it
+// is, whatever characters it holds) and waits for it. Returns "" when it
+// exited with 0, else what went wrong. A stop signal while it runs is
+// passed on to it, and the wait goes on until it ends.
+std::string run_program(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int err = ::posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ);
+  if (err != 0) return "cannot start " + argv[0] + ": " + std::generic_category().message(err);
+  bool passed_on = false;
+  int status = 0;
+  for (;;) {
+    if (::waitpid(pid, &status, 0) == pid) break;
+    if (errno != EINTR) return "cannot wait for " + argv[0] + ": " + std::strerror(errno);
+    if (rvd::interrupt_requested() && !passed_on) {
+      ::kill(pid, rvd::interrupt_signal());
+      passed_on = true;
+    }
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "killed by " + rvd::signal_name(WTERMSIG(status));
+  return "status " + std::to_string(status);
+}
+
 // A plotting tool of tools/ in the source tree (RVDSIM_TOOLS_DIR in the
 // environment overrides where to look), run with /usr/bin/python3 on the
 // arguments. 0 when it ran; otherwise one line on stderr and exit code 3
-// (`what` names the outputs that are complete anyway).
+// (`what` names the outputs that are complete anyway), or 128 + N when a
+// signal N stopped it.
 int run_tool(const char* name, const std::vector<std::string>& args, const char* what) {
   const char* env = std::getenv("RVDSIM_TOOLS_DIR");
   const std::string script = std::string(env ? env : RVDSIM_DEFAULT_TOOLS_DIR) + "/" + name;
@@ -61,10 +118,18 @@ int run_tool(const char* name, const std::vector<std::string>& args, const char*
                  script.c_str());
     return 3;
   }
-  std::string command = "/usr/bin/python3 '" + script + "'";
-  for (const std::string& a : args) command += " '" + a + "'";
-  if (std::system(command.c_str()) != 0) {
-    std::fprintf(stderr, "rvdsim: plotting failed (%s); %s\n", command.c_str(), what);
+  std::vector<std::string> argv = {"/usr/bin/python3", script};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const std::string failure = run_program(argv);
+  if (rvd::interrupt_requested()) {
+    std::fprintf(stderr, "rvdsim: interrupted by %s while plotting (%s); %s\n",
+                 rvd::signal_name(rvd::interrupt_signal()).c_str(), shown_command(argv).c_str(),
+                 what);
+    return 128 + rvd::interrupt_signal();
+  }
+  if (!failure.empty()) {
+    std::fprintf(stderr, "rvdsim: plotting failed (%s: %s); %s\n", shown_command(argv).c_str(),
+                 failure.c_str(), what);
     return 3;
   }
   return 0;
