@@ -93,3 +93,16 @@ add_test(NAME cli.example_client
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_client.sh $<TARGET_FILE:rvdsim>
           ${PROJECT_SOURCE_DIR} ${nominal})
 set_tests_properties(cli.link_equivalence cli.link_errors cli.example_client PROPERTIES TIMEOUT 120)
+
+# The run folder as a transaction (README, "The run folder"): a file-size
+# limit and a full disk (exit 4), SIGINT and SIGTERM to a run, to either
+# side of a link and to a campaign (exit 128 + N), a reused folder, a
+# refused one (exit 2), a path with quotes in it (no shell).
+add_test(NAME cli.run_folder
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folder.sh ${expect} $<TARGET_FILE:rvdsim> ${nominal})
+add_test(NAME cli.link_signals
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/link_signals.sh $<TARGET_FILE:rvdsim>
+          $<TARGET_FILE:rvdgnc> ${nominal})
+add_test(NAME cli.mc_interrupt
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mc_interrupt.sh $<TARGET_FILE:rvdsim> ${campaign})
+set_tests_properties(cli.run_folder cli.link_signals cli.mc_interrupt PROPERTIES TIMEOUT 120)
