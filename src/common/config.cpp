@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -177,6 +178,31 @@ std::optional<double> number_of(const YAML::Node& node) {
   return parse_double(node.Scalar());
 }
 
+// Why a value is not a number, for "key must be ...". Decimal text beyond
+// a double (1e999, 1e-400) is a number the simulator cannot hold: say so
+// rather than "not a number".
+std::string not_a_number(const YAML::Node& node) {
+  if (node.IsScalar()) {
+    bool negative = false;
+    const std::string_view s = strip_sign(node.Scalar(), negative);
+    double value = 0.0;
+    if (!s.empty() && (std::isdigit(static_cast<unsigned char>(s.front())) || s.front() == '.')) {
+      const auto res = std::from_chars(s.data(), s.data() + s.size(), value);
+      if (res.ec == std::errc::result_out_of_range && res.ptr == s.data() + s.size()) {
+        // Which end: the text's own exponent decides (strtod would say too).
+        const double coarse = std::strtod(std::string(s).c_str(), nullptr);
+        if (coarse == 0.0) {
+          return "must be a number a double can hold (got " + describe(node) +
+                 ", below the smallest double 4.9e-324: write 0 if zero is meant)";
+        }
+        return "must be a finite number (got " + describe(node) +
+               ", beyond the largest double 1.8e308)";
+      }
+    }
+  }
+  return "must be a number (got " + describe(node) + ")";
+}
+
 // "> 0", ">= 0", "in [a, b]", "<= b", ... or "" for an unbounded range.
 std::string range_text(const Range& r) {
   const bool has_min = std::isfinite(r.min);
@@ -190,24 +216,60 @@ std::string range_text(const Range& r) {
   return "";
 }
 
-// The problem with v under r, or nullopt when v is fine. An infinite bound
-// still excludes its own infinity when flagged exclusive.
+// The problem with v under r, or nullopt when v is fine. Infinities are
+// refused whatever the bounds (unless the range allows +inf): no parameter
+// of a run keeps its arithmetic finite with an infinite value, and an
+// infinite duration or mass fails much later with an unrelated message.
 std::optional<std::string> range_problem(double v, const Range& r) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (r.infinity_allowed && v == inf) return std::nullopt;
+  const bool finite = std::isfinite(v);
   const bool low_ok = r.min_exclusive ? v > r.min : v >= r.min;
   const bool high_ok = r.max_exclusive ? v < r.max : v <= r.max;
-  if (low_ok && high_ok) return std::nullopt;
+  if (finite && low_ok && high_ok) return std::nullopt;
   std::string bound = range_text(r);
-  if (bound.empty()) bound = "finite";
+  if (bound.empty()) {
+    bound = "finite";
+  } else if (!std::isfinite(r.min) || !std::isfinite(r.max)) {
+    // "> 0" alone would read as if inf were fine.
+    if (!finite) bound = "finite and " + bound;
+  }
+  if (r.infinity_allowed) bound += " or .inf";
   return "must be " + bound + " (got " + format_number(v) + ")";
 }
 
-std::string int_range_text(std::int64_t min, std::int64_t max) {
+// The allowed integers. A range open on one side (up to the int64 limit)
+// is said by the bound the value broke: a seed of 1e20 "must be <=
+// 9223372036854775807", not "must be >= 0".
+std::string int_range_text(std::int64_t min, std::int64_t max, bool too_high) {
   constexpr auto kLo = std::numeric_limits<std::int64_t>::min();
   constexpr auto kHi = std::numeric_limits<std::int64_t>::max();
   if (min == kLo && max == kHi) return "a 64-bit integer";
-  if (min == kLo) return "<= " + std::to_string(max);
-  if (max == kHi) return ">= " + std::to_string(min);
+  if (min == kLo || max == kHi) {
+    return too_high ? "<= " + std::to_string(max) : ">= " + std::to_string(min);
+  }
   return "in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+}
+
+// Non-negative integer text (decimal, 0x, 0o; "+" allowed, "-0" is 0) of
+// the full unsigned 64-bit range; nullopt otherwise.
+std::optional<std::uint64_t> parse_unsigned(std::string_view text) {
+  bool negative = false;
+  std::string_view s = strip_sign(text, negative);
+  int base = 10;
+  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+    base = 16;
+    s.remove_prefix(2);
+  } else if (s.size() > 2 && s[0] == '0' && (s[1] == 'o' || s[1] == 'O')) {
+    base = 8;
+    s.remove_prefix(2);
+  }
+  if (s.empty()) return std::nullopt;
+  std::uint64_t value = 0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), value, base);
+  if (res.ec != std::errc() || res.ptr != s.data() + s.size()) return std::nullopt;
+  if (negative && value != 0) return std::nullopt;
+  return value;
 }
 
 std::string list_of(std::size_t count) {
@@ -387,8 +449,7 @@ YAML::Node ConfigNode::require(const std::string& key) const {
 
 double ConfigNode::to_number(const YAML::Node& node, const std::string& full_path) const {
   const auto value = number_of(node);
-  if (!value)
-    throw_at(where_of(node, full_path), full_path, "must be a number (got " + describe(node) + ")");
+  if (!value) throw_at(where_of(node, full_path), full_path, not_a_number(node));
   return *value;
 }
 
@@ -421,7 +482,7 @@ std::vector<ConfigNode> ConfigNode::items(const std::string& key) const {
 double ConfigNode::number(const std::string& key, Range range) const {
   const YAML::Node value = require(key);
   const auto v = number_of(value);
-  if (!v) fail(key, "must be a number (got " + describe(value) + ")");
+  if (!v) fail(key, not_a_number(value));
   if (const auto problem = range_problem(*v, range)) fail(key, *problem);
   return *v;
 }
@@ -432,7 +493,6 @@ double ConfigNode::number(const std::string& key, double fallback, Range range) 
 
 std::int64_t ConfigNode::integer(const std::string& key, std::int64_t min, std::int64_t max) const {
   const YAML::Node value = require(key);
-  const std::string range = int_range_text(min, max);
   std::int64_t result = 0;
   if (const auto i = value.IsScalar() ? parse_integer(value.Scalar()) : std::nullopt) {
     result = *i;
@@ -448,12 +508,13 @@ std::int64_t ConfigNode::integer(const std::string& key, std::int64_t min, std::
     // int64 (and -2^63 itself is INT64_MIN, which is fine).
     constexpr double kTwo63 = 9223372036854775808.0;
     if (*d >= kTwo63 || *d < -kTwo63) {
-      fail(key, "must be " + range + " (got " + format_number(*d) + ")");
+      fail(key, "must be " + int_range_text(min, max, *d > 0) + " (got " + format_number(*d) + ")");
     }
     result = static_cast<std::int64_t>(*d);
   }
   if (result < min || result > max) {
-    fail(key, "must be " + range + " (got " + std::to_string(result) + ")");
+    fail(key, "must be " + int_range_text(min, max, result > max) + " (got " +
+                  std::to_string(result) + ")");
   }
   return result;
 }
@@ -461,6 +522,28 @@ std::int64_t ConfigNode::integer(const std::string& key, std::int64_t min, std::
 std::int64_t ConfigNode::integer(const std::string& key, std::int64_t fallback, std::int64_t min,
                                  std::int64_t max) const {
   return has(key) ? integer(key, min, max) : fallback;
+}
+
+std::uint64_t ConfigNode::unsigned_integer(const std::string& key, std::uint64_t max) const {
+  const YAML::Node value = require(key);
+  const std::string range = "in [0, " + std::to_string(max) + "]";
+  std::uint64_t result = 0;
+  if (const auto u = value.IsScalar() ? parse_unsigned(value.Scalar()) : std::nullopt) {
+    result = *u;
+  } else {
+    const auto d = number_of(value);
+    if (!d) fail(key, "must be an integer (got " + describe(value) + ")");
+    if (!std::isfinite(*d) || *d != std::floor(*d)) {
+      fail(key, "must be an integer (got " + format_number(*d) + ")");
+    }
+    // 2^64 is exactly representable; whole doubles below it convert exactly.
+    constexpr double kTwo64 = 18446744073709551616.0;
+    if (*d < 0.0 || *d >= kTwo64)
+      fail(key, "must be " + range + " (got " + format_number(*d) + ")");
+    result = static_cast<std::uint64_t>(*d);
+  }
+  if (result > max) fail(key, "must be " + range + " (got " + std::to_string(result) + ")");
+  return result;
 }
 
 bool ConfigNode::boolean(const std::string& key) const {
@@ -536,7 +619,7 @@ Vec3 ConfigNode::vec3(const std::string& key, const Vec3& fallback, Range each) 
   return has(key) ? vec3(key, each) : fallback;
 }
 
-Mat3 ConfigNode::mat3(const std::string& key) const {
+Mat3 ConfigNode::mat3(const std::string& key, Range each) const {
   const YAML::Node value = require(key);
   if (!value.IsSequence() || value.size() != 3) fail(key, "must be a list of 3 rows of 3 numbers");
   const std::string base = key_path(key);
@@ -547,8 +630,10 @@ Mat3 ConfigNode::mat3(const std::string& key) const {
     if (!r->IsSequence() || r->size() != 3) throw_at(where_of(*r, row_path), row_path, list_of(3));
     std::size_t col = 0;
     for (auto c = r->begin(); c != r->end(); ++c, ++col) {
-      m(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(col)) =
-          to_number(*c, item_path(row_path, col));
+      const std::string p = item_path(row_path, col);
+      const double v = to_number(*c, p);
+      if (const auto problem = range_problem(v, each)) throw_at(where_of(*c, p), p, *problem);
+      m(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(col)) = v;
     }
   }
   return m;

@@ -27,17 +27,33 @@
 namespace rvd {
 
 // Allowed interval of a number. Inclusive unless flagged otherwise.
+//
+// Every number read through a ConfigNode must be finite whatever its range:
+// an infinity (".inf", "-.inf") is refused like a value outside the bounds,
+// so Range::positive() means "finite and > 0" (NaN and numbers beyond a
+// double, such as 1e999, are not numbers at all). A few model parameters give
+// +infinity a meaning of its own (no saturation, a random constant); only
+// their ranges allow it, with or_infinity().
 struct Range {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;
   bool max_exclusive = false;
+  bool infinity_allowed = false;  // +inf accepted besides [min, max]
 
   static Range any() { return {}; }
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
   static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity()}; }
   static Range between(double lo, double hi) { return {lo, hi}; }
   static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity()}; }
+  // (lo, hi]: a quantity that must be above lo (usually 0) and at most hi.
+  static Range above(double lo, double hi) { return {lo, hi, true, false}; }
+  // The same interval, and +inf too.
+  Range or_infinity() const {
+    Range r = *this;
+    r.infinity_allowed = true;
+    return r;
+  }
 };
 
 class ConfigDocument;
@@ -68,6 +84,10 @@ class ConfigNode {
   std::int64_t integer(const std::string& key, std::int64_t min, std::int64_t max) const;
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t min,
                        std::int64_t max) const;
+  // A non-negative integer up to max, the whole unsigned 64-bit range by
+  // default (seeds): 0 .. 18446744073709551615.
+  std::uint64_t unsigned_integer(
+      const std::string& key, std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) const;
   bool boolean(const std::string& key) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string text(const std::string& key) const;
@@ -80,7 +100,7 @@ class ConfigNode {
   // Fixed-size numeric lists: [x, y, z]; matrices as lists of rows.
   Vec3 vec3(const std::string& key, Range each = Range::any()) const;
   Vec3 vec3(const std::string& key, const Vec3& fallback, Range each) const;
-  Mat3 mat3(const std::string& key) const;
+  Mat3 mat3(const std::string& key, Range each = Range::any()) const;
   std::vector<double> numbers(const std::string& key, std::size_t count,
                               Range each = Range::any()) const;
 

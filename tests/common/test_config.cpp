@@ -178,14 +178,16 @@ TEST(ConfigHappy, CheckUnusedQuietWhenEverythingRead) {
 }
 
 TEST(ConfigHappy, NumberSpellings) {
+  // .inf and -.inf are numbers of YAML, refused as values (test_config_numbers.cpp)
+  // unless a range allows +inf.
   const ConfigDocument doc =
-      ConfigDocument::parse("a: 1e-3\nb: +2\nc: -.5\nd: .inf\ne: -.inf\nf: 0x10\ng: 5.\n", "t");
+      ConfigDocument::parse("a: 1e-3\nb: +2\nc: -.5\nd: .inf\nf: 0x10\ng: 5.\n", "t");
   const ConfigNode r = doc.root();
   EXPECT_DOUBLE_EQ(r.number("a"), 1e-3);
   EXPECT_DOUBLE_EQ(r.number("b"), 2.0);
   EXPECT_DOUBLE_EQ(r.number("c"), -0.5);
-  EXPECT_EQ(r.number("d"), std::numeric_limits<double>::infinity());
-  EXPECT_EQ(r.number("e"), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(r.number("d", Range::positive().or_infinity()),
+            std::numeric_limits<double>::infinity());
   EXPECT_DOUBLE_EQ(r.number("f"), 16.0);
   EXPECT_DOUBLE_EQ(r.number("g"), 5.0);
 }
@@ -518,7 +520,9 @@ TEST(ConfigErrors, IntegerRangeMessages) {
             "test.yaml:1:4: a must be in [1, 10] (got 11)");
   EXPECT_EQ(error_of([&] { r.integer("b", 0, kHi); }), "test.yaml:2:4: b must be >= 0 (got -1)");
   EXPECT_EQ(error_of([&] { r.integer("c", kLo, 3); }), "test.yaml:3:4: c must be <= 3 (got 4)");
-  EXPECT_EQ(error_of([&] { r.integer("d", 0, kHi); }), "test.yaml:4:4: d must be >= 0 (got 1e+20)");
+  // Too large is too large, not "must be >= 0".
+  EXPECT_EQ(error_of([&] { r.integer("d", 0, kHi); }),
+            "test.yaml:4:4: d must be <= 9223372036854775807 (got 1e+20)");
   EXPECT_EQ(error_of([&] { r.integer("a", 0, 0, 10); }),
             "test.yaml:1:4: a must be in [0, 10] (got 11)");
 }
