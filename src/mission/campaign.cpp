@@ -57,14 +57,20 @@ double normal_cdf(double x) {
   return 0.5 * std::erfc(-x / std::sqrt(2.0));
 }
 
+// Bounds of a distribution's parameters (min, max, mean, sigma, round_to):
+// far beyond every scenario key's range (docs/scenario.md, "Validation"),
+// and near enough to zero that max - min and every draw stay finite.
+constexpr double kMaxDistributionValue = 1e15;
+
 // One scalar distribution from the keys of `node` (component `axis` of
 // per-axis lists, or the scalar). `axis` < 0: scalars only.
 ScalarDistribution read_scalar(const ConfigNode& node, const std::string& kind, int axis) {
+  const Range bounded = Range::between(-kMaxDistributionValue, kMaxDistributionValue);
   auto value = [&](const std::string& key) -> double {
     if (axis >= 0 && node.is_list(key)) {
-      return node.numbers(key, 3)[static_cast<std::size_t>(axis)];
+      return node.numbers(key, 3, bounded)[static_cast<std::size_t>(axis)];
     }
-    return node.number(key);
+    return node.number(key, bounded);
   };
   auto value_or = [&](const std::string& key, double fallback) {
     return node.has(key) ? value(key) : fallback;
@@ -273,7 +279,9 @@ Campaign load_campaign(const std::string& file,
   c.scenario_file = scenario.is_absolute()
                         ? scenario.string()
                         : (fs::path(file).parent_path() / scenario).lexically_normal().string();
-  c.seed = static_cast<std::uint64_t>(head.integer("seed", 0, INT64_MAX));
+  // Stated limit 2^63 - 1: campaign.h5 stores the seed as a signed 64-bit
+  // attribute (each run's own sim.seed is drawn below 2^63 as well).
+  c.seed = head.unsigned_integer("seed", INT64_MAX);
   c.runs = head.integer("runs", 1, 100000000);
   if (head.has("set")) {
     for (const ConfigNode& item : head.items("set")) c.overrides.push_back(item.as_text());
@@ -297,7 +305,7 @@ Campaign load_campaign(const std::string& file,
       d.apply = apply == "add"     ? Dispersion::Apply::kAdd
                 : apply == "scale" ? Dispersion::Apply::kScale
                                    : Dispersion::Apply::kSet;
-      d.round_to = e.number("round_to", 0.0, Range::non_negative());
+      d.round_to = e.number("round_to", 0.0, Range::between(0.0, kMaxDistributionValue));
       if (d.distribution == "direction") {
         d.form = Dispersion::Form::kDirection;
         d.magnitude = read_length(e, "magnitude");

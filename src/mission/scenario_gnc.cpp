@@ -2,10 +2,12 @@
 // tunings and sensor knowledge (docs/navigation.md) and the mission plan
 // with its guidance laws (docs/guidance.md, docs/scenario.md).
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "common/rotation.h"
+#include "mission/scenario_limits.h"
 #include "mission/scenario_readers.h"
 
 namespace rvd::scenario_io {
@@ -79,19 +81,20 @@ NavigationParams read_navigation(const ConfigNode& gnc, const Scenario& s, bool 
   f.attitude.gate_probability = gate;
   f.orbit.gate_probability = gate;
   f.relative.gate_probability = gate;
+  // Acceleration PSDs up to 1 m^2/s^3 (1 m/s^2 of white noise over 1 s).
   f.orbit.accel_noise_psd_m2_s3 =
-      num("orbit_accel_psd_m2_s3", f.orbit.accel_noise_psd_m2_s3, Range::non_negative());
-  f.relative.accel_noise_psd_m2_s3 = Vec3::Constant(
-      num("relative_accel_psd_m2_s3", f.relative.accel_noise_psd_m2_s3.x(), Range::non_negative()));
+      num("orbit_accel_psd_m2_s3", f.orbit.accel_noise_psd_m2_s3, Range::between(0.0, 1.0));
+  f.relative.accel_noise_psd_m2_s3 = Vec3::Constant(num(
+      "relative_accel_psd_m2_s3", f.relative.accel_noise_psd_m2_s3.x(), Range::between(0.0, 1.0)));
   f.relative_psd_range_gain =
-      num("relative_psd_range_gain", f.relative_psd_range_gain, Range::non_negative());
+      num("relative_psd_range_gain", f.relative_psd_range_gain, limits::gain());
   f.thrust_error_fraction =
       num("thrust_error_fraction", f.thrust_error_fraction, Range::between(0.0, 1.0));
   f.thrust_error_correlation_s =
-      num("thrust_error_correlation_s", f.thrust_error_correlation_s, Range::non_negative());
+      num("thrust_error_correlation_s", f.thrust_error_correlation_s, limits::time_s());
   f.initial_velocity_sigma_mps =
-      num("initial_velocity_sigma_mps", f.initial_velocity_sigma_mps, Range::positive());
-  f.handover_timeout_s = num("handover_timeout_s", f.handover_timeout_s, Range::positive());
+      num("initial_velocity_sigma_mps", f.initial_velocity_sigma_mps, limits::positive_speed_mps());
+  f.handover_timeout_s = num("handover_timeout_s", f.handover_timeout_s, limits::positive_time_s());
   f.max_rejections_before_reset = static_cast<int>(
       node ? node->integer("max_rejections_before_reset", f.max_rejections_before_reset, 1, 1000000)
            : f.max_rejections_before_reset);
@@ -107,10 +110,11 @@ NavigationParams read_navigation(const ConfigNode& gnc, const Scenario& s, bool 
       std::isfinite(gyro.bias_instability_tau_s)
           ? gyro.bias_instability_sigma * std::sqrt(2.0 / gyro.bias_instability_tau_s)
           : 0.0;
+  // Densities from 1e-15 (below the floors above) to 1 rad/sqrt(s).
   f.attitude.gyro_arw_rad_sqrt_s =
-      num("gyro_arw_rad_sqrt_s", std::max(arw, 1e-7), Range::positive());
+      num("gyro_arw_rad_sqrt_s", std::max(arw, 1e-7), Range::between(1e-15, 1.0));
   f.attitude.gyro_rrw_rad_s_sqrt_s =
-      num("gyro_rrw_rad_s_sqrt_s", std::max(rrw, 1e-10), Range::positive());
+      num("gyro_rrw_rad_s_sqrt_s", std::max(rrw, 1e-10), Range::between(1e-15, 1.0));
   f.initial_bias_sigma_rad_s =
       std::max(std::hypot(gyro.bias_sigma, gyro.bias_instability_sigma), 1e-7);
 
@@ -151,16 +155,17 @@ namespace {
 
 StraightLineParams read_approach(const ConfigNode& appr) {
   StraightLineParams a;
-  a.cruise_speed_mps = appr.number("cruise_speed_mps", Range::positive());
-  a.final_speed_mps = appr.number("final_speed_mps", Range::positive());
-  a.slow_distance_m = appr.number("slow_distance_m", Range::non_negative());
-  a.speed_gain_per_s = appr.number("speed_gain_per_s", Range::positive());
-  a.lateral_natural_freq_rad_s = appr.number("lateral_natural_freq_rad_s", Range::positive());
-  a.lateral_damping = appr.number("lateral_damping", Range::positive());
+  a.cruise_speed_mps = appr.number("cruise_speed_mps", limits::positive_speed_mps());
+  a.final_speed_mps = appr.number("final_speed_mps", limits::positive_speed_mps());
+  a.slow_distance_m = appr.number("slow_distance_m", limits::length_m());
+  a.speed_gain_per_s = appr.number("speed_gain_per_s", limits::positive_angular_rate_rad_s());
+  a.lateral_natural_freq_rad_s =
+      appr.number("lateral_natural_freq_rad_s", limits::positive_angular_rate_rad_s());
+  a.lateral_damping = appr.number("lateral_damping", limits::positive_gain());
   a.cone_half_angle_deg =
       appr.number("cone_half_angle_deg", a.cone_half_angle_deg, Range{0.0, 90.0, false, true});
   a.cone_base_radius_m =
-      appr.number("cone_base_radius_m", a.cone_base_radius_m, Range::non_negative());
+      appr.number("cone_base_radius_m", a.cone_base_radius_m, limits::length_m());
   return a;
 }
 
@@ -183,8 +188,8 @@ void read_approach_laws(const ConfigNode& laws, double guidance_period_s, double
                         PlanLawParams& l) {
   if (const auto z = laws.optional_child("zemzev")) {
     ZemZevApproachParams& p = l.zemzev_approach;
-    p.min_t_go_s = z->number("min_t_go_s", p.min_t_go_s, Range::non_negative());
-    p.hop_s = z->number("hop_s", p.hop_s, Range::at_least(guidance_period_s));
+    p.min_t_go_s = z->number("min_t_go_s", p.min_t_go_s, limits::time_s());
+    p.hop_s = z->number("hop_s", p.hop_s, Range::between(guidance_period_s, limits::kMaxTime_s));
     if (p.hop_s <= p.min_t_go_s) z->fail("hop_s", "must be > min_t_go_s");
     // Beyond w t_go = 1.2757 rad a V-bar push moves the CW end point
     // backwards (d x(t) / d x'(0) = 4 sin(wt) / w - 3 t < 0): Eq. 2.5 then
@@ -198,47 +203,48 @@ void read_approach_laws(const ConfigNode& laws, double guidance_period_s, double
   }
   if (const auto a = laws.optional_child("apn")) {
     ApnApproachParams& p = l.apn;
-    p.gain = a->number("gain", p.gain, Range::positive());
-    p.min_t_go_s = a->number("min_t_go_s", p.min_t_go_s, Range::non_negative());
-    p.target_accel_weight =
-        a->number("target_accel_weight", p.target_accel_weight, Range::non_negative());
+    p.gain = a->number("gain", p.gain, limits::positive_gain());
+    p.min_t_go_s = a->number("min_t_go_s", p.min_t_go_s, limits::time_s());
+    p.target_accel_weight = a->number("target_accel_weight", p.target_accel_weight, limits::gain());
   }
   if (const auto g = laws.optional_child("glideslope")) {
     GlideslopeApproachParams& p = l.glideslope;
-    p.initial_speed_mps = g->number("initial_speed_mps", p.initial_speed_mps, Range::positive());
-    p.final_speed_mps = g->number("final_speed_mps", p.final_speed_mps, Range::positive());
+    p.initial_speed_mps =
+        g->number("initial_speed_mps", p.initial_speed_mps, limits::positive_speed_mps());
+    p.final_speed_mps =
+        g->number("final_speed_mps", p.final_speed_mps, limits::positive_speed_mps());
     p.segments = static_cast<int>(g->integer("segments", p.segments, 1, 1000));
-    p.min_t_go_s = g->number("min_t_go_s", p.min_t_go_s, Range::non_negative());
+    p.min_t_go_s = g->number("min_t_go_s", p.min_t_go_s, limits::time_s());
   }
 }
 
 void read_laws(const ConfigNode& plan, double guidance_period_s, double w, PlanLawParams& l) {
   l.lambert_segments = static_cast<int>(plan.integer("lambert_segments", 1, 1, 64));
-  l.hold_horizon_s = plan.number("hold_horizon_s", Range::positive());
+  l.hold_horizon_s = plan.number("hold_horizon_s", limits::positive_time_s());
   l.relative_lambert.period_s = guidance_period_s;  // one impulse per guidance cycle
   const auto laws = plan.optional_child("laws");
   if (!laws) return;
   if (const auto z = laws->optional_child("modified_zemzev")) {
-    l.zemzev.prediction_horizon_s = z->number("prediction_horizon_s", l.zemzev.prediction_horizon_s,
-                                              Range::at_least(guidance_period_s));
+    l.zemzev.prediction_horizon_s =
+        z->number("prediction_horizon_s", l.zemzev.prediction_horizon_s,
+                  Range::between(guidance_period_s, limits::kMaxTime_s));
   }
   if (const auto q = laws->optional_child("lqr")) {
     if (q->has("q_diag")) {
-      const std::vector<double> v = q->numbers("q_diag", 6, Range::non_negative());
+      const std::vector<double> v = q->numbers("q_diag", 6, limits::weight());
       for (int i = 0; i < 6; ++i) l.lqr.q_diag[i] = v[static_cast<std::size_t>(i)];
     }
-    l.lqr.r_diag = q->vec3("r_diag", l.lqr.r_diag, Range::positive());
+    l.lqr.r_diag = q->vec3("r_diag", l.lqr.r_diag, limits::positive_weight());
     l.lqr.feedforward = q->boolean("feedforward", l.lqr.feedforward);
   }
   if (const auto r = laws->optional_child("relative_lambert")) {
     l.relative_lambert.min_t_go_s =
-        r->number("min_t_go_s", l.relative_lambert.min_t_go_s, Range::non_negative());
+        r->number("min_t_go_s", l.relative_lambert.min_t_go_s, limits::time_s());
     l.relative_lambert.plan_accel_fraction =
         r->number("plan_accel_fraction", l.relative_lambert.plan_accel_fraction,
                   Range{0.0, 1.0, false, true});
-    l.relative_lambert.correction_deadband_mps =
-        r->number("correction_deadband_mps", l.relative_lambert.correction_deadband_mps,
-                  Range::non_negative());
+    l.relative_lambert.correction_deadband_mps = r->number(
+        "correction_deadband_mps", l.relative_lambert.correction_deadband_mps, limits::speed_mps());
   }
   read_approach_laws(*laws, guidance_period_s, w, l);
 }
@@ -263,7 +269,7 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
                                 "radial_boost", "fly_around", "cw_transfer", "straight_line"});
     if (m == "free_drift") {
       ph.maneuver = Maneuver::kFreeDrift;
-      ph.min_duration_s = leg.number("min_duration_s", Range::non_negative());
+      ph.min_duration_s = leg.number("min_duration_s", limits::time_s());
     } else if (m == "straight_line") {
       ph.maneuver = Maneuver::kStraightLine;
       ph.docking = leg.boolean("docking");
@@ -273,9 +279,9 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
                    ? read_law(leg, "guidance", {"straight_line", "zemzev", "apn", "glideslope"})
                    : read_law(leg, "guidance", {"straight_line"});
       if (!ph.docking) {
-        ph.target_H_m = leg.vec3("to_H_m");
-        ph.position_tol_m = leg.number("position_tol_m", Range::positive());
-        ph.speed_tol_mps = leg.number("speed_tol_mps", Range::positive());
+        ph.target_H_m = leg.vec3("to_H_m", limits::position_m());
+        ph.position_tol_m = leg.number("position_tol_m", limits::positive_length_m());
+        ph.speed_tol_mps = leg.number("speed_tol_mps", limits::positive_speed_mps());
       } else if (i + 1 != legs.size()) {
         leg.fail("docking", "a docking line must be the last leg");
       }
@@ -287,17 +293,27 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
                     : m == "radial_boost"      ? Maneuver::kRadialBoost
                     : m == "fly_around"        ? Maneuver::kFlyAround
                                                : Maneuver::kCwTransfer;
-      ph.target_H_m = leg.vec3("to_H_m");
+      ph.target_H_m = leg.vec3("to_H_m", limits::position_m());
       ph.law = read_law(leg, "guidance",
                         {"continuous_lambert", "modified_zemzev", "lqr", "relative_lambert"});
       const bool impulsive =
           ph.maneuver == Maneuver::kHohmann || ph.maneuver == Maneuver::kRadialBoost;
       // The two-impulse legs of §3.1.1 take half an orbit (Eq. 3.6, 3.10).
-      ph.duration_orbits = leg.number("duration_orbits", Range::positive());
+      ph.duration_orbits = leg.number("duration_orbits", Range::above(0.0, 1000.0));
       if (impulsive && ph.duration_orbits != 0.5) {
         leg.fail("duration_orbits", "must be 0.5 for a two-impulse leg (Eq. 3.6, 3.10)");
       }
-      ph.coast_s = leg.number("coast_s", 0.0, Range::non_negative());
+      // A transfer shorter than one guidance cycle has nothing to fly.
+      const double duration_s = ph.duration_orbits * 2.0 * kPi / w;
+      if (duration_s < guidance_period_s) {
+        char period[32];
+        std::snprintf(period, sizeof period, "%.10g", guidance_period_s);
+        leg.fail(
+            "duration_orbits",
+            std::string("makes the leg shorter than one guidance period (gnc.pwm.period_s = ") +
+                period + " s)");
+      }
+      ph.coast_s = leg.number("coast_s", 0.0, limits::time_s());
       ph.lambert_segments = static_cast<int>(leg.integer("lambert_segments", 0, 0, 64));
       if (ph.lambert_segments > 0 && ph.law != GuidanceLaw::kContinuousLambert) {
         leg.fail("lambert_segments", "applies to guidance: continuous_lambert only");
@@ -331,11 +347,11 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
       h.maneuver = Maneuver::kHold;
       h.law = read_law(*hold, "guidance", {"continuous_lambert", "modified_zemzev", "lqr"});
       h.target_H_m = end;
-      h.hold_min_s = hold->number("min_s", Range::non_negative());
-      h.hold_max_s = hold->number("max_s", Range::positive());
+      h.hold_min_s = hold->number("min_s", limits::time_s());
+      h.hold_max_s = hold->number("max_s", Range::above(0.0, limits::kMaxTime_s));
       if (h.hold_max_s < h.hold_min_s) hold->fail("max_s", "must be >= min_s");
-      h.position_tol_m = hold->number("position_tol_m", Range::positive());
-      h.speed_tol_mps = hold->number("speed_tol_mps", Range::positive());
+      h.position_tol_m = hold->number("position_tol_m", limits::positive_length_m());
+      h.speed_tol_mps = hold->number("speed_tol_mps", limits::positive_speed_mps());
       h.point_sensors = ph.point_sensors;  // the hold keeps its leg's attitude reference
       p.phases.push_back(h);
     }

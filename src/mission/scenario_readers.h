@@ -13,8 +13,10 @@
 namespace rvd::scenario_io {
 
 // sensors: the suite's switches, errors and per-sensor overrides
-// (docs/sensors.md) on top of the nominal parameters in p.
-void read_sensors(const ConfigNode& node, double step_s, SensorSuiteParams& p);
+// (docs/sensors.md) on top of the nominal parameters in p. `sim` locates
+// sim.step_s when a nominal sensor timing is not a whole number of steps.
+void read_sensors(const ConfigNode& node, const ConfigNode& sim, double step_s,
+                  SensorSuiteParams& p);
 
 // gnc.navigation and the optional gnc.navigation_filter section: the
 // filters' tunings (defaults in docs/navigation.md) and the sensor knowledge
