@@ -1106,6 +1106,63 @@ void write_hdf5(const Campaign& c, const fs::path& output_dir, const nlohmann::o
 
 }  // namespace
 
+namespace {
+
+// A finished run's summary.json as the aggregate reads it: an object with
+// "docked" (boolean) and "end_reason" (string), and, where present, "seed"
+// an unsigned integer, "propellant_kg" a number or null, "contact" an object
+// of booleans and numbers, "envelope" an object. Anything else (a file
+// edited by hand, written by another program, cut short) is refused with
+// the file and the remedy instead of a bare json exception in the middle
+// of the aggregate. nullopt when there is no file.
+std::optional<nlohmann::json> read_run_summary(const fs::path& file, std::int64_t index) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  auto refuse = [&](const std::string& why) {
+    return RuntimeError(
+        file.string() + ": " + why + "; delete the run folder " + file.parent_path().string() +
+        " (the same command then flies it again) or re-run it with --run " + std::to_string(index));
+  };
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw refuse(std::string("unreadable summary: ") + e.what());
+  }
+  const std::string bad = "not a run summary: ";
+  if (!j.is_object()) throw refuse(bad + "a JSON object expected, got " + j.type_name());
+  auto require = [&](const nlohmann::json& o, const std::string& key, bool optional,
+                     bool (nlohmann::json::*is)() const noexcept, const char* what) {
+    if (!o.contains(key)) {
+      if (optional) return;
+      throw refuse(bad + "\"" + key + "\" is missing");
+    }
+    if (!(o[key].*is)()) {
+      throw refuse(bad + "\"" + key + "\" must be " + what + ", got " + o[key].type_name());
+    }
+  };
+  require(j, "docked", false, &nlohmann::json::is_boolean, "true or false");
+  require(j, "end_reason", false, &nlohmann::json::is_string, "a string");
+  require(j, "seed", true, &nlohmann::json::is_number_unsigned, "a non-negative integer");
+  if (j.contains("propellant_kg") && !j["propellant_kg"].is_null()) {
+    require(j, "propellant_kg", true, &nlohmann::json::is_number, "a number or null");
+  }
+  require(j, "envelope", true, &nlohmann::json::is_object, "an object");
+  require(j, "contact", true, &nlohmann::json::is_object, "an object");
+  if (j.contains("contact")) {
+    const nlohmann::json& contact = j["contact"];
+    require(contact, "happened", true, &nlohmann::json::is_boolean, "true or false");
+    require(contact, "inside_envelope", true, &nlohmann::json::is_boolean, "true or false");
+    for (const char* m : {"closing_speed_mps", "lateral_speed_mps", "lateral_misalignment_m",
+                          "angular_misalignment_deg", "angular_rate_deg_s"}) {
+      require(contact, m, true, &nlohmann::json::is_number, "a number");
+    }
+  }
+  return j;
+}
+
+}  // namespace
+
 std::string write_campaign_aggregate(const Campaign& c, const std::string& output_dir) {
   const fs::path runs_dir = fs::path(output_dir) / "runs";
   std::int64_t finished = 0, docked = 0;
@@ -1119,14 +1176,9 @@ std::string write_campaign_aggregate(const Campaign& c, const std::string& outpu
                            "angular_misalignment_deg", "angular_rate_deg_s"};
   for (std::int64_t i = 0; i < c.runs; ++i) {
     const fs::path file = runs_dir / run_folder_name(i) / "summary.json";
-    std::ifstream in(file, std::ios::binary);
-    if (!in) continue;
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      throw RuntimeError(file.string() + ": unreadable summary: " + e.what());
-    }
+    const std::optional<nlohmann::json> summary = read_run_summary(file, i);
+    if (!summary) continue;
+    const nlohmann::json& j = *summary;
     ++finished;
     const bool ok = j.value("docked", false);
     const std::uint64_t seed = j.value("seed", std::uint64_t{0});

@@ -261,6 +261,59 @@ TEST(CampaignNumbers, EveryNumericKeyOfTheShippedCampaignRefusesInfinity) {
   fs::remove_all(dir);
 }
 
+// A run folder whose summary.json is not a run summary (edited, written by
+// something else): the aggregate names the file and the remedy instead of
+// a bare json exception.
+TEST(CampaignAggregate, ASummaryOfTheWrongShapeNamesTheFileAndTheRemedy) {
+  const fs::path dir = fs::temp_directory_path() / "rvd_validation_aggregate";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path campaign_file = dir / "campaign.yaml";
+  std::ofstream(campaign_file) << "campaign:\n  scenario: " << kNominal
+                               << "\n  seed: 1\n  runs: 3\ndispersions: {}\n";
+  const Campaign c = load_campaign(campaign_file.string());
+  const fs::path out = dir / "out";
+  const fs::path run1 = out / "runs" / run_folder_name(1);
+  fs::create_directories(run1);
+  const fs::path file = run1 / "summary.json";
+  const std::string remedy = "; delete the run folder " + run1.string() +
+                             " (the same command then flies it again) or re-run it with --run 1";
+  auto aggregate_error = [&](const std::string& text) {
+    std::ofstream(file, std::ios::trunc) << text;
+    try {
+      write_campaign_aggregate(c, out.string());
+    } catch (const RuntimeError& e) {
+      return std::string(e.what());
+    } catch (const std::exception& e) {
+      return std::string("not a RuntimeError: ") + e.what();
+    }
+    return std::string("no error");
+  };
+  const std::string at = file.string() + ": not a run summary: ";
+  EXPECT_EQ(aggregate_error("[]"), at + "a JSON object expected, got array" + remedy);
+  EXPECT_EQ(aggregate_error("\"x\""), at + "a JSON object expected, got string" + remedy);
+  EXPECT_EQ(aggregate_error("{\"docked\": \"yes\", \"end_reason\": \"contact\"}"),
+            at + "\"docked\" must be true or false, got string" + remedy);
+  EXPECT_EQ(aggregate_error("{}"), at + "\"docked\" is missing" + remedy);
+  EXPECT_EQ(aggregate_error("{\"docked\": true, \"end_reason\": \"contact\", \"seed\": -3}"),
+            at + "\"seed\" must be a non-negative integer, got number" + remedy);
+  EXPECT_EQ(aggregate_error("{\"docked\": true, \"end_reason\": \"contact\", \"contact\": 1}"),
+            at + "\"contact\" must be an object, got number" + remedy);
+  EXPECT_EQ(aggregate_error("{\"docked\": true, \"end_reason\": \"contact\", \"contact\": "
+                            "{\"happened\": true, \"closing_speed_mps\": \"fast\"}}"),
+            at + "\"closing_speed_mps\" must be a number, got string" + remedy);
+  EXPECT_EQ(aggregate_error("{\"docked\": true, \"end_reason\": \"contact\", "
+                            "\"propellant_kg\": [1]}"),
+            at + "\"propellant_kg\" must be a number or null, got array" + remedy);
+  EXPECT_EQ(aggregate_error("{\"docked\": tr").rfind(file.string() + ": unreadable summary: ", 0),
+            0u);
+  // A well-formed one (as a failed run writes it) is aggregated.
+  EXPECT_EQ(aggregate_error("{\"seed\": 5, \"docked\": false, \"end_reason\": \"error\", "
+                            "\"propellant_kg\": null, \"contact\": {\"happened\": false}}"),
+            "no error");
+  fs::remove_all(dir);
+}
+
 // ------------------------------------------------------ the inputs
 
 TEST(ScenarioNumbers, DurationsThatOverflowTheTickCountAreRefused) {
