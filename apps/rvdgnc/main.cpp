@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,38 @@ namespace {
 
 rvd::link::Millis millis_of(double seconds) {
   return rvd::link::Millis(static_cast<rvd::link::Millis::rep>(std::ceil(seconds * 1000.0)));
+}
+
+// Link timeouts: more than 0 and at most 1e6 s, as for rvdsim (beyond it
+// the steady clock's deadline overflows).
+constexpr double kMaxTimeout_s = 1e6;
+
+CLI::Validator timeout_seconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v <= 0.0 ||
+            v > kMaxTimeout_s) {
+          return "must be a number of seconds, more than 0 and at most 1e6 (got " + text + ")";
+        }
+        return {};
+      },
+      "SECONDS in (0, 1e6]");
+}
+
+// The command line: nullopt to go on, or the exit code: 0 after --help, 2
+// with one line on stderr for a command-line error (as a configuration
+// error; CLI11_PARSE would return CLI11's own codes, 105-109).
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+    return std::nullopt;
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "rvdgnc: %s (usage: rvdgnc --help)\n", e.what());
+    return 2;
+  }
 }
 
 // "127.0.0.1:40123" -> host and port; a ConfigError for anything else.
@@ -54,11 +87,11 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   app.add_option("-o,--output", output_dir, "run folder for gnc.csv (default out/<scenario name>)");
   app.add_option("--timeout", timeout_s, "seconds to wait for the simulator once connected")
-      ->check(CLI::PositiveNumber);
+      ->check(timeout_seconds());
   app.add_option("--connect-timeout", connect_timeout_s,
                  "seconds to keep trying to connect (the simulator may start later)")
-      ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+      ->check(timeout_seconds());
+  if (const auto code = parse_command_line(app, argc, argv)) return *code;
 
   try {
     rvd::GncClientOptions o;

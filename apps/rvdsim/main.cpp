@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,51 @@ rvd::link::Millis millis_of(double seconds) {
   return rvd::link::Millis(static_cast<rvd::link::Millis::rep>(std::ceil(seconds * 1000.0)));
 }
 
+// Link timeouts: more than 0 and at most 1e6 s (11.6 days, no wait is
+// longer); beyond that the steady clock's deadline (now + timeout, in
+// nanoseconds) overflows, a 1e10 s timeout expired at once.
+constexpr double kMaxTimeout_s = 1e6;
+
+CLI::Validator timeout_seconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v <= 0.0 ||
+            v > kMaxTimeout_s) {
+          return "must be a number of seconds, more than 0 and at most 1e6 (got " + text + ")";
+        }
+        return {};
+      },
+      "SECONDS in (0, 1e6]");
+}
+
+// The command line: nullopt to go on, or the exit code. --help prints the
+// usage and exits 0; a command-line error (no command, an unknown option, a
+// bad value) is exit 2 with one line on stderr that says where the usage
+// is, like a configuration error (CLI11_PARSE would return CLI11's own
+// codes, 105-109).
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+    return std::nullopt;
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    const std::vector<CLI::App*> commands = app.get_subcommands();
+    if (commands.empty()) {
+      // CLI11 says "A subcommand is required" for a missing or unknown one.
+      const std::string what = argc > 1 ? "'" + std::string(argv[1]) + "' is not a command"
+                                        : std::string("a command is required");
+      std::fprintf(stderr, "rvdsim: %s: run, serve, compare or mc (usage: rvdsim --help)\n",
+                   what.c_str());
+    } else {
+      std::fprintf(stderr, "rvdsim: %s (usage: rvdsim %s --help)\n", e.what(),
+                   commands.front()->get_name().c_str());
+    }
+    return 2;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -123,10 +169,10 @@ int main(int argc, char** argv) {
     cmd->add_flag("--lockstep", lockstep,
                   "over TCP: wait for every answer before the next step (no pipelining)");
     cmd->add_option("--timeout", timeout_s, "seconds to wait for the peer once connected")
-        ->check(CLI::PositiveNumber);
+        ->check(timeout_seconds());
     cmd->add_option("--connect-timeout", connect_timeout_s,
                     "seconds to wait for the flight software to connect")
-        ->check(CLI::PositiveNumber);
+        ->check(timeout_seconds());
   };
   link_options(run);
 
@@ -176,12 +222,14 @@ int main(int argc, char** argv) {
   CLI::App* mc = app.add_subcommand("mc", "run a Monte Carlo campaign (docs/montecarlo.md)");
   mc->add_option("campaign", mc_args.campaign, "campaign YAML file")->required();
   mc->add_option("-o,--output", mc_args.output, "campaign folder (default out/<campaign name>)");
+  // The same limits as campaign.runs (docs/montecarlo.md).
+  constexpr std::int64_t kMaxRuns = 100000000;
   mc->add_option("--runs", mc_args.runs, "number of runs (default: campaign.runs)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::int64_t{1}, kMaxRuns));
   mc->add_option("--jobs,-j", mc_args.jobs, "runs in parallel on this many threads")
       ->check(CLI::Range(1, 1024));
   mc->add_option("--run", mc_args.run, "re-run this one run (index from 0), even if finished")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(std::int64_t{0}, kMaxRuns - 1));
   mc->add_option("--run-range", mc_args.range,
                  "only runs a <= i < b (a:b), for batch schedulers; finished ones are skipped");
   mc->add_option("--set", mc_args.overrides,
@@ -192,7 +240,7 @@ int main(int argc, char** argv) {
   mc->add_flag("--no-plot", mc_args.no_plot,
                "do not make propellant.png and contact.png (tools/plot_campaign.py)");
 
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = parse_command_line(app, argc, argv)) return *code;
 
   if (compare->parsed()) {
     return with_exit_codes([&] {
