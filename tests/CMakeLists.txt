@@ -39,7 +39,7 @@ add_test(NAME cli.missing_file
   COMMAND ${expect} 2 "no_such.yaml: cannot read file" --
           $<TARGET_FILE:rvdsim> run no_such.yaml --no-plot)
 add_test(NAME cli.out_of_range
-  COMMAND ${expect} 2 "^rvdsim: --set chaser.mass_kg=-5: chaser.mass_kg must be > 0 \\(got -5\\)$" --
+  COMMAND ${expect} 2 "^rvdsim: --set chaser.mass_kg=-5: chaser.mass_kg must be in \\[1, 1000000\\] \\(got -5\\)$" --
           $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set chaser.mass_kg=-5)
 add_test(NAME cli.dry_mass_above_wet
   COMMAND ${expect} 2 "^rvdsim: --set chaser.dry_mass_kg=3000: chaser.dry_mass_kg must be below chaser.mass_kg: the tank would start empty$" --
@@ -93,3 +93,71 @@ add_test(NAME cli.example_client
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_client.sh $<TARGET_FILE:rvdsim>
           ${PROJECT_SOURCE_DIR} ${nominal})
 set_tests_properties(cli.link_equivalence cli.link_errors cli.example_client PROPERTIES TIMEOUT 120)
+
+# Validation that means finite and sane (docs/scenario.md, "Validation"):
+# numbers a run cannot use, derived conditions naming their keys, and
+# command-line errors, each exit 2 with one located line on stderr.
+set(rvdgnc_bin $<TARGET_FILE:rvdgnc>)
+add_test(NAME cli.duration_infinite
+  COMMAND ${expect} 2 "^rvdsim: --set sim.duration_s=.inf: sim.duration_s must be in \\(0, 10000000\\] \\(got inf\\)$" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set sim.duration_s=.inf)
+add_test(NAME cli.duration_beyond_a_double
+  COMMAND ${expect} 2 "^rvdsim: --set sim.duration_s=1e999: sim.duration_s must be a finite number \\(got '1e999', beyond the largest double 1.8e308\\)$" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set sim.duration_s=1e999)
+add_test(NAME cli.mass_infinite
+  COMMAND ${expect} 2 "^rvdsim: --set chaser.mass_kg=.inf: chaser.mass_kg must be in \\[1, 1000000\\] \\(got inf\\)$" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set chaser.mass_kg=.inf)
+add_test(NAME cli.position_huge
+  COMMAND ${expect} 2 "^rvdsim: --set chaser.initial.r_CT_H_m=\\[1e308,0,0\\]: chaser.initial.r_CT_H_m\\[0\\] must be in \\[-100000000, 100000000\\] \\(got 1e\\+308\\)$" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set "chaser.initial.r_CT_H_m=[1e308,0,0]")
+add_test(NAME cli.seed_too_large
+  COMMAND ${expect} 2 "^rvdsim: --set sim.seed=1e20: sim.seed must be in \\[0, 18446744073709551615\\] \\(got 1e\\+20\\)$" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set sim.seed=1e20)
+add_test(NAME cli.step_not_dividing_a_sensor_period
+  COMMAND ${expect} 2 "^rvdsim: --set sim.step_s=0.02: sim.step_s does not divide the nominal update period of sensors.imu \\(0.01 s\\): set sensors.imu.rate_hz" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set sim.step_s=0.02)
+add_test(NAME cli.log_rate_tiny
+  COMMAND ${expect} 2 "^rvdsim: --set sim.log_rate_hz=1e-300: sim.log_rate_hz must be in \\[1e-07, 1000000\\] \\(got 1e-300\\)$" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --set sim.log_rate_hz=1e-300)
+add_test(NAME cli.no_command
+  COMMAND ${expect} 2 "^rvdsim: a command is required: run, serve, compare or mc \\(usage: rvdsim --help\\)$" --
+          $<TARGET_FILE:rvdsim>)
+add_test(NAME cli.unknown_command
+  COMMAND ${expect} 2 "^rvdsim: 'frobnicate' is not a command: run, serve, compare or mc \\(usage: rvdsim --help\\)$" --
+          $<TARGET_FILE:rvdsim> frobnicate)
+add_test(NAME cli.unknown_option
+  COMMAND ${expect} 2 "^rvdsim: The following argument was not expected: --bogus \\(usage: rvdsim run --help\\)$" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --bogus)
+add_test(NAME cli.missing_scenario
+  COMMAND ${expect} 2 "^rvdsim: scenario is required \\(usage: rvdsim serve --help\\)$" --
+          $<TARGET_FILE:rvdsim> serve)
+add_test(NAME cli.bad_option_value
+  COMMAND ${expect} 2 "^rvdsim: --port: Value 70000 not in range 0 to 65535 \\(usage: rvdsim serve --help\\)$" --
+          $<TARGET_FILE:rvdsim> serve ${nominal} --port 70000)
+add_test(NAME cli.help_exits_0
+  COMMAND ${expect} 0 "" -- $<TARGET_FILE:rvdsim> run --help)
+add_test(NAME cli.connect_timeout_beyond_the_clock
+  COMMAND ${expect} 2 "^rvdsim: --connect-timeout: must be a number of seconds, more than 0 and at most 1e6 \\(got 1e16\\) \\(usage: rvdsim run --help\\)$" --
+          $<TARGET_FILE:rvdsim> run ${nominal} --no-plot --link tcp --connect-timeout 1e16)
+add_test(NAME cli.timeout_zero
+  COMMAND ${expect} 2 "^rvdsim: --timeout: must be a number of seconds, more than 0 and at most 1e6 \\(got 0\\)" --
+          $<TARGET_FILE:rvdsim> serve ${nominal} --timeout 0)
+add_test(NAME cli.mc_runs_zero
+  COMMAND ${expect} 2 "^rvdsim: --runs: Value 0 not in range 1 to 100000000 \\(usage: rvdsim mc --help\\)$" --
+          $<TARGET_FILE:rvdsim> mc ${campaign} --runs 0)
+add_test(NAME cli.rvdgnc_no_arguments
+  COMMAND ${expect} 2 "^rvdgnc: .* is required \\(usage: rvdgnc --help\\)$" -- ${rvdgnc_bin})
+add_test(NAME cli.rvdgnc_unknown_option
+  COMMAND ${expect} 2 "^rvdgnc: The following argument was not expected: --bogus \\(usage: rvdgnc --help\\)$" --
+          ${rvdgnc_bin} --connect 127.0.0.1:1 ${nominal} --bogus)
+add_test(NAME cli.rvdgnc_connect_timeout_beyond_the_clock
+  COMMAND ${expect} 2 "^rvdgnc: --connect-timeout: must be a number of seconds, more than 0 and at most 1e6 \\(got 1e10\\) \\(usage: rvdgnc --help\\)$" --
+          ${rvdgnc_bin} --connect 127.0.0.1:1 ${nominal} --connect-timeout 1e10)
+add_test(NAME cli.mc_bad_summary
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mc_bad_summary.sh ${expect} $<TARGET_FILE:rvdsim> ${campaign})
+set_tests_properties(cli.duration_infinite cli.duration_beyond_a_double cli.mass_infinite
+  cli.position_huge cli.seed_too_large cli.step_not_dividing_a_sensor_period cli.log_rate_tiny
+  cli.no_command cli.unknown_command cli.unknown_option cli.missing_scenario cli.bad_option_value
+  cli.help_exits_0 cli.connect_timeout_beyond_the_clock cli.timeout_zero cli.mc_runs_zero
+  cli.rvdgnc_no_arguments cli.rvdgnc_unknown_option cli.rvdgnc_connect_timeout_beyond_the_clock
+  cli.mc_bad_summary PROPERTIES TIMEOUT 300)
