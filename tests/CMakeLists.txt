@@ -92,4 +92,9 @@ add_test(NAME cli.link_errors
 add_test(NAME cli.example_client
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_client.sh $<TARGET_FILE:rvdsim>
           ${PROJECT_SOURCE_DIR} ${nominal})
-set_tests_properties(cli.link_equivalence cli.link_errors cli.example_client PROPERTIES TIMEOUT 120)
+# A client sending a command the simulator cannot fly (NaN, infinite or too
+# large torques, too many wheels) is refused at the link.
+add_test(NAME cli.link_bad_command
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/link_bad_command.sh $<TARGET_FILE:rvdsim> ${nominal})
+set_tests_properties(cli.link_equivalence cli.link_errors cli.example_client cli.link_bad_command
+  PROPERTIES TIMEOUT 120)

@@ -1,5 +1,8 @@
 #include "gnc/housekeeping.h"
 
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -46,6 +49,41 @@ Vec3 get_vec3(link::ByteReader& r) {
   return v;
 }
 
+// The simulator's navigation statistics (summary.json) are made from the
+// estimate of a step flagged nav_valid: a value there that is not finite
+// would turn them into NaN without a word, so the link refuses it (by field,
+// byte offset and tick). The rest of the message is the flight software's
+// own telemetry, carried as it is. Returns an empty string when the
+// estimate is finite or not flagged valid.
+std::string non_finite_estimate(const GncTelemetry& t) {
+  if (!t.nav_valid) return {};
+  struct Field {
+    const char* name;
+    int offset;  // byte offset of the first component in the payload
+    std::array<double, 4> values;
+    int count;
+  };
+  const Quat& q = t.nav.q_HB;
+  const std::array<Field, 3> fields = {{
+      {"r_est_H", 10, {t.r_est_H[0], t.r_est_H[1], t.r_est_H[2], 0.0}, 3},
+      {"v_est_H", 34, {t.v_est_H[0], t.v_est_H[1], t.v_est_H[2], 0.0}, 3},
+      {"q_HB_est", 146, {q.w(), q.x(), q.y(), q.z()}, 4},
+  }};
+  for (const Field& f : fields) {
+    for (int i = 0; i < f.count; ++i) {
+      const double v = f.values[static_cast<std::size_t>(i)];
+      if (std::isfinite(v)) continue;
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "for tick %lld: %s[%d] %.17g at byte offset %d is not finite (the estimate "
+                    "is flagged valid)",
+                    static_cast<long long>(t.tick), f.name, i, v, f.offset + 8 * i);
+      return buf;
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 void encode(link::ByteWriter& w, const GncTelemetry& t) {
@@ -54,6 +92,9 @@ void encode(link::ByteWriter& w, const GncTelemetry& t) {
   const auto phase = static_cast<int>(t.phase);
   if (phase < 0 || phase >= kMaxPlanPhases) {
     throw RuntimeError(w.what() + ": phase " + std::to_string(phase) + " is not a phase");
+  }
+  if (const std::string e = non_finite_estimate(t); !e.empty()) {
+    throw RuntimeError(w.what() + " " + e);
   }
   w.put_u64(static_cast<std::uint64_t>(t.tick));
   w.put_u8(static_cast<std::uint8_t>(phase));
@@ -112,6 +153,9 @@ void decode(link::ByteReader& r, GncTelemetry& t) {
   t.nav.valid = t.nav_valid;
   t.nav.time_s = 0.0;
   t.nav.x_CT_H << t.r_est_H, t.v_est_H;
+  if (const std::string e = non_finite_estimate(t); !e.empty()) {
+    throw RuntimeError(r.what() + " " + e);
+  }
 }
 
 void write_gnc_housekeeping(link::PacketStreamWriter& out, const GncTelemetry& t, double step_s) {

@@ -22,7 +22,9 @@ namespace rvd {
 inline constexpr std::size_t kGncHousekeepingBytes = 210;
 
 // Every field as it is (bit for bit); the decoder refuses a phase outside
-// the Phase enum, set spare flag bits and a negative tick.
+// the Phase enum, set spare flag bits, a negative tick and, in a step
+// flagged nav_valid, an estimate (r_est_H, v_est_H, q_HB_est) that is not
+// finite; the encoder refuses the same.
 void encode(link::ByteWriter& w, const GncTelemetry& t);
 void decode(link::ByteReader& r, GncTelemetry& t);
 

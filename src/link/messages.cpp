@@ -2,6 +2,7 @@
 
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -366,10 +367,27 @@ CommandRequest decode_command_request(std::span<const std::uint8_t> payload) {
   return c;
 }
 
+// The simulator's actuators act on a command answer, so a torque that is not
+// a number stops at the link: a NaN torque would turn the attitude, then the
+// orbit, into NaN and end the run far from its cause ("US76 ... altitude nan
+// m"). Every slot is checked, used or not: a sender that puts a NaN or an
+// infinity into a command is broken. Returns the first slot that is not
+// finite, or kWheelSlots.
+std::size_t first_non_finite_torque(const CommandFrame& c) {
+  for (std::size_t i = 0; i < kWheelSlots; ++i) {
+    if (!std::isfinite(c.wheel_torque_Nm[i])) return i;
+  }
+  return kWheelSlots;
+}
+
 std::vector<std::uint8_t> encode_command_answer(const CommandFrame& c) {
   if (c.wheel_count > kWheelSlots) {
     throw RuntimeError("command answer: wheel count " + std::to_string(c.wheel_count) +
                        " exceeds the " + std::to_string(kWheelSlots) + "-wheel maximum");
+  }
+  if (const std::size_t i = first_non_finite_torque(c); i < kWheelSlots) {
+    throw RuntimeError("command answer for tick " + std::to_string(c.tick) + ": wheel_torque_Nm[" +
+                       std::to_string(i) + "] " + num(c.wheel_torque_Nm[i]) + " is not finite");
   }
   return encode_fixed(kCommandAnswerBytes, "command answer", [&](ByteWriter& w) {
     put_tick(w, c.tick, "command answer");
@@ -391,17 +409,22 @@ CommandFrame decode_command_answer(std::span<const std::uint8_t> payload) {
   c.tick = get_tick(r, "tick");
   c.wheel_count = r.get_u8();
   if (c.wheel_count > kWheelSlots) {
-    throw RuntimeError(r.what() + ": wheel count " + std::to_string(c.wheel_count) +
-                       " at byte offset 8 exceeds the " + std::to_string(kWheelSlots) +
-                       "-wheel maximum");
+    throw RuntimeError(r.what() + " for tick " + std::to_string(c.tick) + ": wheel count " +
+                       std::to_string(c.wheel_count) + " at byte offset 8 exceeds the " +
+                       std::to_string(kWheelSlots) + "-wheel maximum");
   }
   for (double& t : c.wheel_torque_Nm) t = r.get_f64();
+  if (const std::size_t i = first_non_finite_torque(c); i < kWheelSlots) {
+    throw RuntimeError(r.what() + " for tick " + std::to_string(c.tick) + ": wheel_torque_Nm[" +
+                       std::to_string(i) + "] " + num(c.wheel_torque_Nm[i]) + " at byte offset " +
+                       std::to_string(9 + 8 * i) + " is not finite");
+  }
   const std::uint16_t bits = r.get_u16();
   constexpr std::uint16_t kValveMask = (1u << kThrusterCount) - 1;
   if (bits & ~kValveMask) {
     char buf[8];
     std::snprintf(buf, sizeof buf, "0x%04x", static_cast<unsigned>(bits));
-    throw RuntimeError(r.what() + ": valve bits " + buf +
+    throw RuntimeError(r.what() + " for tick " + std::to_string(c.tick) + ": valve bits " + buf +
                        " at byte offset 73 set a bit above valve 11");
   }
   for (int i = 0; i < kThrusterCount; ++i)

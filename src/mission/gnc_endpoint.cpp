@@ -1,5 +1,6 @@
 #include "mission/gnc_endpoint.h"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 
@@ -23,6 +24,13 @@ std::uint64_t fnv1a64(const std::string& text) {
 
 // Closing after an error: the peer may be gone already, so do not wait long.
 constexpr link::Millis kAbortWait{1000};
+
+// The shortest text that reads back as v: 0.2, not 0.20000000000000001.
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 // Any number of events per step is allowed, but not without bound.
 constexpr std::size_t kMaxEventsPerStep = 1000;
@@ -91,12 +99,43 @@ link::Handshake link_identity(const Scenario& s) {
   return h;
 }
 
+// --- Command validation ------------------------------------------------------
+
+CommandLimits command_limits(const Scenario& s) {
+  const WheelValues& max = s.world.chaser.wheels.max_torque_Nm;
+  return CommandLimits{std::vector<double>(max.data(), max.data() + max.size())};
+}
+
+void check_command(const CommandFrame& c, const CommandLimits& limits) {
+  const std::string where = "flight software command for tick " + std::to_string(c.tick) + ": ";
+  const std::size_t wheels = limits.wheel_max_torque_Nm.size();
+  if (c.wheel_count > wheels) {
+    throw RuntimeError(where + "wheel_count " + std::to_string(c.wheel_count) +
+                       " exceeds the scenario's " + std::to_string(wheels) + " wheels");
+  }
+  for (std::size_t i = 0; i < c.wheel_count; ++i) {
+    const double torque = c.wheel_torque_Nm[i];
+    const double limit = limits.wheel_max_torque_Nm[i];
+    const double bound = kTorqueCommandBoundOverLimit * limit;
+    // Not finite is the decoder's refusal; here only the range. The
+    // comparison is written so that a NaN fails it too.
+    if (!(std::abs(torque) <= bound)) {
+      throw RuntimeError(
+          where + "wheel_torque_Nm[" + std::to_string(i) + "] " + shortest(torque) +
+          " N m exceeds +-" + shortest(bound) + " N m, " + shortest(kTorqueCommandBoundOverLimit) +
+          " times the wheel's limit actuators.wheels.max_torque_Nm = " + shortest(limit) +
+          " N m (a command up to that saturates at the limit)");
+    }
+  }
+}
+
 // --- RemoteGnc ---------------------------------------------------------------
 
 RemoteGnc::RemoteGnc(link::TcpConnection connection, const link::Handshake& identity,
-                     const LinkOptions& options)
+                     const LinkOptions& options, CommandLimits limits)
     : connection_(std::move(connection)),
       options_(options),
+      limits_(std::move(limits)),
       step_s_(identity.step_s),
       rx_(link::simulator_reader_config()),
       step_writer_(identity.step_s) {
@@ -152,6 +191,7 @@ GncAnswer RemoteGnc::answer() {
         if (!have_housekeeping) a.telemetry = last_telemetry_;
         last_telemetry_ = a.telemetry;
         a.command = link::read_command_answer(p, tick, step_s_);
+        check_command(a.command, limits_);
         return a;
       default:
         throw RuntimeError("link: expected the answer for tick " + std::to_string(tick) + ", got " +

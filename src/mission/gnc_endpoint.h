@@ -100,12 +100,32 @@ struct LinkOptions {
 // gives the same identity wherever it is loaded.
 link::Handshake link_identity(const Scenario& s);
 
+// What the simulator accepts of a flight software's command (RemoteGnc
+// checks every answer; docs/link.md, "Command validation"): commands for at
+// most the world's wheels, each torque within kTorqueCommandBoundOverLimit
+// times its wheel's motor limit (actuators.wheels.max_torque_Nm). The link
+// decoder has already refused torques that are not finite. A command above
+// the limit is a saturating one, which the world clips as a wheel drive does
+// (the shipped flight software clips its own at the limit); one far beyond
+// it is no torque for this wheel (a unit or byte-order error, garbage), and
+// flying it would hide the fault.
+inline constexpr double kTorqueCommandBoundOverLimit = 10.0;
+struct CommandLimits {
+  std::vector<double> wheel_max_torque_Nm;  // one per wheel of the world
+};
+CommandLimits command_limits(const Scenario& s);
+
+// Throws a RuntimeError naming the field and the tick when `command` asks
+// for what `limits` do not allow.
+void check_command(const CommandFrame& command, const CommandLimits& limits);
+
 // The simulator's end of the link, on an accepted connection. The
-// constructor sends the handshake and checks the answer against `identity`.
+// constructor sends the handshake and checks the answer against `identity`;
+// every command answer is checked against `limits`.
 class RemoteGnc final : public GncEndpoint {
  public:
   RemoteGnc(link::TcpConnection connection, const link::Handshake& identity,
-            const LinkOptions& options);
+            const LinkOptions& options, CommandLimits limits);
 
   void request(const SensorFrame& frame) override;
   GncAnswer answer() override;
@@ -116,6 +136,7 @@ class RemoteGnc final : public GncEndpoint {
  private:
   link::TcpConnection connection_;
   LinkOptions options_;
+  CommandLimits limits_;
   double step_s_;
   link::PacketStreamWriter tx_{link::PacketType::kTelemetry};
   link::PacketStreamReader rx_;

@@ -14,7 +14,7 @@ RunResult serve_mission(const Scenario& s, const RunOptions& options, link::TcpS
   // One client per run: a second one is refused at once instead of waiting
   // in the listen queue until its own timeout.
   server.close();
-  RemoteGnc gnc(std::move(connection), link_identity(s), link);
+  RemoteGnc gnc(std::move(connection), link_identity(s), link, command_limits(s));
   return run_mission(s, options, gnc);
 }
 

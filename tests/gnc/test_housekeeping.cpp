@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <limits>
 
 #include "common/error.h"
@@ -16,8 +17,9 @@ GncTelemetry sample() {
   t.tick = 123456789;
   t.phase = Phase{5};
   t.r_est_H = Vec3(-500.25, 0.125, -0.0);
-  t.v_est_H = Vec3(0.1, std::numeric_limits<double>::quiet_NaN(), 1e-300);
-  t.accel_cmd_H = Vec3(1e-5, -2e-5, 3e-5);
+  t.v_est_H = Vec3(0.1, -2e-3, 1e-300);
+  // The flight software's own telemetry travels as it is, NaN included.
+  t.accel_cmd_H = Vec3(1e-5, std::numeric_limits<double>::quiet_NaN(), 3e-5);
   t.force_cmd_B = Vec3(0.5, -0.25, 0.125);
   t.torque_cmd_B = Vec3(-0.01, 0.02, -0.03);
   t.mass_est_kg = 2987.654321;
@@ -120,6 +122,49 @@ TEST(Housekeeping, ErrorsNameTheField) {
   bad.user_data.pop_back();
   EXPECT_NE(error_of([&] { read_gnc_housekeeping(bad, 123456789, 0.01); }).find("needs 8 bytes"),
             std::string::npos);
+}
+
+// The simulator makes its navigation statistics (summary.json) from the
+// estimate of a step flagged nav_valid: one that is not finite is refused
+// by field, byte offset and tick, at both ends.
+TEST(Housekeeping, ValidEstimateMustBeFinite) {
+  link::PacketStreamWriter tx(link::PacketType::kTelecommand);
+  write_gnc_housekeeping(tx, sample(), 0.01);
+  link::PacketStreamReader rx(link::simulator_reader_config());
+  rx.feed(tx.take());
+  const link::Packet p = *rx.next();
+  auto with_f64 = [&](std::size_t offset, double v) {
+    link::Packet b = p;
+    const auto raw = std::bit_cast<std::uint64_t>(v);
+    for (std::size_t k = 0; k < 8; ++k)
+      b.user_data[offset + k] = static_cast<std::uint8_t>(raw >> (56 - 8 * k));
+    return b;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(error_of([&] { read_gnc_housekeeping(with_f64(18, nan), 123456789, 0.01); }),
+            "GNC housekeeping (APID 0x212, count 0) payload for tick 123456789: r_est_H[1] nan at "
+            "byte offset 18 is not finite (the estimate is flagged valid)");
+  EXPECT_EQ(
+      error_of([&] {
+        read_gnc_housekeeping(with_f64(50, std::numeric_limits<double>::infinity()), 123456789,
+                              0.01);
+      }),
+      "GNC housekeeping (APID 0x212, count 0) payload for tick 123456789: v_est_H[2] inf at byte "
+      "offset 50 is not finite (the estimate is flagged valid)");
+  EXPECT_EQ(error_of([&] { read_gnc_housekeeping(with_f64(146, nan), 123456789, 0.01); }),
+            "GNC housekeeping (APID 0x212, count 0) payload for tick 123456789: q_HB_est[0] nan at "
+            "byte offset 146 is not finite (the estimate is flagged valid)");
+  // Not flagged valid: the simulator does not use it, so it passes as it is.
+  link::Packet invalid = with_f64(18, nan);
+  invalid.user_data[9] &= static_cast<std::uint8_t>(~1u);
+  EXPECT_TRUE(std::isnan(read_gnc_housekeeping(invalid, 123456789, 0.01).r_est_H[1]));
+
+  GncTelemetry t = sample();
+  t.r_est_H[2] = -nan;
+  link::ByteWriter w(kGncHousekeepingBytes, "GNC housekeeping");
+  EXPECT_EQ(error_of([&] { encode(w, t); }),
+            "GNC housekeeping for tick 123456789: r_est_H[2] -nan at byte offset 26 is not finite "
+            "(the estimate is flagged valid)");
 }
 
 }  // namespace

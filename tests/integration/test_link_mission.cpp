@@ -4,10 +4,12 @@
 // inject the faults; every wait is bounded.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <future>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -366,6 +368,64 @@ TEST(LinkFaults, AnswerForTheWrongTick) {
     f.answer_step(5);
   });
   EXPECT_EQ(e, "GNC housekeeping (APID 0x212, count 0) is for tick 5, expected tick 0");
+}
+
+// The simulator trusts no number of the flight software's: a NaN torque
+// (which once ended the run with "US76 ... altitude nan m"), a torque beyond
+// the wheel's limit and commands for wheels the vehicle does not have are
+// refused with the field and the tick, as a link error with complete logs.
+TEST(LinkFaults, CommandWithANanTorque) {
+  std::string ending;
+  const std::string e = simulator_error(
+      [](FakeFlightSoftware& f) {
+        f.answer_handshake();
+        for (int k = 0; k < 3; ++k) f.answer_step(f.read_step());
+        const Ticks tick = f.read_step();
+        CommandFrame cmd;
+        cmd.tick = tick;
+        cmd.wheel_count = 3;
+        std::vector<std::uint8_t> payload = link::encode_command_answer(cmd);
+        const auto nan = std::bit_cast<std::uint64_t>(std::numeric_limits<double>::quiet_NaN());
+        for (int k = 0; k < 8; ++k)
+          payload[17 + k] = static_cast<std::uint8_t>(nan >> (56 - 8 * k));
+        f.tx.append(link::apid::kCommandAnswer, link::step_time(tick, f.step_s), payload);
+        f.send(f.tx.take());
+      },
+      &ending);
+  EXPECT_EQ(e,
+            "command answer payload for tick 3: wheel_torque_Nm[1] nan at byte offset 17 is not "
+            "finite");
+  EXPECT_EQ(ending, "abort bye");
+}
+
+TEST(LinkFaults, CommandBeyondTheWheelLimit) {
+  // Saturating (the world clips it at the 0.2 N m limit) and within the
+  // bound of 10 times the limit: accepted.
+  CommandFrame at_limit;
+  at_limit.wheel_count = 3;
+  at_limit.wheel_torque_Nm[0] = 0.25;
+  at_limit.wheel_torque_Nm[2] = -2.0;
+  // Step 0 with at_limit, step 1 with `cmd`.
+  auto answer_with = [at_limit](CommandFrame cmd) {
+    return [at_limit, cmd](FakeFlightSoftware& f) mutable {
+      f.answer_handshake();
+      for (CommandFrame* c : {&at_limit, &cmd}) {
+        c->tick = f.read_step();
+        link::write_command_answer(f.tx, *c, f.step_s);
+        f.send(f.tx.take());
+      }
+    };
+  };
+  CommandFrame over = at_limit;
+  over.wheel_torque_Nm[1] = -2.5;
+  EXPECT_EQ(simulator_error(answer_with(over)),
+            "flight software command for tick 1: wheel_torque_Nm[1] -2.5 N m exceeds +-2 N m, 10 "
+            "times the wheel's limit actuators.wheels.max_torque_Nm = 0.2 N m (a command up to "
+            "that saturates at the limit)");
+  CommandFrame four = at_limit;
+  four.wheel_count = 4;
+  EXPECT_EQ(simulator_error(answer_with(four)),
+            "flight software command for tick 1: wheel_count 4 exceeds the scenario's 3 wheels");
 }
 
 // --- A fake simulator against the flight software --------------------------------

@@ -376,7 +376,12 @@ TEST(Messages, CommandAnswerRoundTripToTheBit) {
     CommandFrame c;
     c.tick = static_cast<Ticks>(rng.next_u64() >> 1);
     c.wheel_count = static_cast<std::uint8_t>(rng.next_u64() % (kMaxWheels + 1));
-    for (double& t : c.wheel_torque_Nm) t = random_double(rng);  // all slots are carried
+    // All slots are carried, any finite bit pattern (denormals and signed
+    // zeros included); NaNs and infinities are refused (the next test).
+    for (double& t : c.wheel_torque_Nm) {
+      do t = random_double(rng);
+      while (!std::isfinite(t));
+    }
     for (bool& v : c.valve_open) v = rng.next_u64() & 1;
     const Bytes b = encode_command_answer(c);
     ASSERT_EQ(b.size(), kCommandAnswerBytes);
@@ -414,12 +419,14 @@ TEST(Messages, CommandAnswerLayoutAndErrors) {
   spare[73] |= 0x10;
   expect_error(
       [&] { decode_command_answer(spare); },
-      "command answer payload: valve bits 0x1a01 at byte offset 73 set a bit above valve 11");
+      "command answer payload for tick 258: valve bits 0x1a01 at byte offset 73 set a bit above "
+      "valve 11");
   Bytes too_many = b;
   too_many[8] = 9;
   expect_error(
       [&] { decode_command_answer(too_many); },
-      "command answer payload: wheel count 9 at byte offset 8 exceeds the 8-wheel maximum");
+      "command answer payload for tick 258: wheel count 9 at byte offset 8 exceeds the 8-wheel "
+      "maximum");
   c.wheel_count = 9;
   expect_error([&] { encode_command_answer(c); },
                "command answer: wheel count 9 exceeds the 8-wheel maximum");
@@ -427,6 +434,44 @@ TEST(Messages, CommandAnswerLayoutAndErrors) {
   shorter.pop_back();
   expect_error([&] { decode_command_answer(shorter); },
                "command answer payload: u16 at byte offset 73 needs 2 bytes, only 1 remain");
+}
+
+// The simulator's actuators act on the command answer: a torque that is not
+// finite (a NaN made the run end with "US76 ... altitude nan m") is refused
+// at the link, naming the slot, the byte offset and the tick. Every slot,
+// used or not.
+TEST(Messages, CommandAnswerRefusesTorquesThatAreNotFinite) {
+  CommandFrame c;
+  c.tick = 1234;
+  c.wheel_count = 3;
+  c.wheel_torque_Nm = {0.01, -0.2, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const Bytes good = encode_command_answer(c);
+  // Slot i's f64 sits at payload byte 9 + 8 i.
+  auto with_torque = [&](std::size_t slot, double v) {
+    Bytes b = good;
+    const std::uint64_t raw = bits(v);
+    for (int k = 0; k < 8; ++k)
+      b[9 + 8 * slot + k] = static_cast<std::uint8_t>(raw >> (56 - 8 * k));
+    return b;
+  };
+  EXPECT_EQ(bits(decode_command_answer(with_torque(1, -0.15)).wheel_torque_Nm[1]), bits(-0.15));
+  expect_error([&] { decode_command_answer(with_torque(0, std::nan(""))); },
+               "command answer payload for tick 1234: wheel_torque_Nm[0] nan at byte offset 9 is "
+               "not finite");
+  expect_error([&] { decode_command_answer(with_torque(2, -HUGE_VAL)); },
+               "command answer payload for tick 1234: wheel_torque_Nm[2] -inf at byte offset 25 "
+               "is not finite");
+  // A slot past wheel_count is not used, but a NaN there is still a broken sender.
+  expect_error([&] { decode_command_answer(with_torque(7, HUGE_VAL)); },
+               "command answer payload for tick 1234: wheel_torque_Nm[7] inf at byte offset 65 is "
+               "not finite");
+  // A NaN with a payload and a negative sign is a NaN too.
+  EXPECT_THROW(decode_command_answer(with_torque(4, std::bit_cast<double>(0xFFF0000000000001ull))),
+               RuntimeError);
+  // The encoder refuses the same, so our own flight software stops at its side.
+  c.wheel_torque_Nm[1] = std::numeric_limits<double>::quiet_NaN();
+  expect_error([&] { encode_command_answer(c); },
+               "command answer for tick 1234: wheel_torque_Nm[1] nan is not finite");
 }
 
 TEST(Messages, CommandRequestAndBye) {
