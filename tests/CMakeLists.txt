@@ -98,3 +98,12 @@ add_test(NAME cli.link_bad_command
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/link_bad_command.sh $<TARGET_FILE:rvdsim> ${nominal})
 set_tests_properties(cli.link_equivalence cli.link_errors cli.example_client cli.link_bad_command
   PROPERTIES TIMEOUT 120)
+
+# Fault tolerance (issue 14): every hostile or unlucky input, with a table of
+# verdicts. Seeded kill times (FAULT_SEED overrides the default); run alone,
+# so that its kill points and time bounds do not compete with other tests:
+#   ctest --test-dir build -L reliability --output-on-failure
+add_test(NAME cli.fault_tolerance
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_tolerance.sh $<TARGET_FILE:rvdsim>
+          $<TARGET_FILE:rvdgnc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.fault_tolerance PROPERTIES LABELS reliability TIMEOUT 300 RUN_SERIAL TRUE)
