@@ -92,7 +92,6 @@ add_test(NAME cli.link_errors
 add_test(NAME cli.example_client
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_client.sh $<TARGET_FILE:rvdsim>
           ${PROJECT_SOURCE_DIR} ${nominal})
-set_tests_properties(cli.link_equivalence cli.link_errors cli.example_client PROPERTIES TIMEOUT 120)
 
 # The run folder as a transaction (README, "The run folder"): a file-size
 # limit and a full disk (exit 4), SIGINT and SIGTERM to a run, to either
@@ -174,3 +173,19 @@ set_tests_properties(cli.duration_infinite cli.duration_beyond_a_double cli.mass
   cli.help_exits_0 cli.connect_timeout_beyond_the_clock cli.timeout_zero cli.mc_runs_zero
   cli.rvdgnc_no_arguments cli.rvdgnc_unknown_option cli.rvdgnc_connect_timeout_beyond_the_clock
   cli.mc_bad_summary PROPERTIES TIMEOUT 300)
+
+# A client sending a command the simulator cannot fly (NaN, infinite or too
+# large torques, too many wheels) is refused at the link.
+add_test(NAME cli.link_bad_command
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/link_bad_command.sh $<TARGET_FILE:rvdsim> ${nominal})
+set_tests_properties(cli.link_equivalence cli.link_errors cli.example_client cli.link_bad_command
+  PROPERTIES TIMEOUT 120)
+
+# Fault tolerance (issue 14): every hostile or unlucky input, with a table of
+# verdicts. Seeded kill times (FAULT_SEED overrides the default); run alone,
+# so that its kill points and time bounds do not compete with other tests:
+#   ctest --test-dir build -L reliability --output-on-failure
+add_test(NAME cli.fault_tolerance
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_tolerance.sh $<TARGET_FILE:rvdsim>
+          $<TARGET_FILE:rvdgnc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.fault_tolerance PROPERTIES LABELS reliability TIMEOUT 300 RUN_SERIAL TRUE)

@@ -61,7 +61,7 @@ RunResult serve_mission(const Scenario& s, const RunOptions& options, link::TcpS
     // One client per run: a second one is refused at once instead of waiting
     // in the listen queue until its own timeout.
     server.close();
-    gnc.emplace(std::move(connection), link_identity(s), link);
+    gnc.emplace(std::move(connection), link_identity(s), link, command_limits(s));
   } catch (...) {
     // No client, another scenario, a signal: nothing flown, and the folder
     // says so.
