@@ -21,6 +21,9 @@ class CsvWriter {
     file_.open(path);
     file_.append(header);
     file_.end_line();
+    // The header at once: a file killed before its first buffer is full
+    // still says what its columns are.
+    file_.flush();
   }
   bool is_open() const { return file_.is_open(); }
   CsvWriter& field(double v) {
