@@ -4,6 +4,11 @@ include(GoogleTest)
 # Test data copied into the repository (the project builds and tests on its own).
 set(RVDSIM_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# The tests' temporary folders live in this build tree: two checkouts (or
+# two builds) testing at once on one machine never share a folder.
+set(RVDSIM_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${RVDSIM_TEST_TMPDIR})
+
 # One test executable per library folder; files are picked up by glob.
 function(rvdsim_test_suite name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -15,7 +20,8 @@ function(rvdsim_test_suite name)
   target_compile_definitions(test_${name} PRIVATE
     RVDSIM_TEST_DATA_DIR="${RVDSIM_TEST_DATA_DIR}"
     RVDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600 ENVIRONMENT TMPDIR=${RVDSIM_TEST_TMPDIR})
 endfunction()
 
 rvdsim_test_suite(common rvd_common)
