@@ -1,5 +1,8 @@
 #include "common/config.h"
 
+#include <yaml-cpp/eventhandler.h>
+
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -65,11 +68,36 @@ std::string mark_text(const std::string& file, const YAML::Mark& mark) {
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
+// Control characters written as escapes and overlong text cut in the middle,
+// so a message stays one short line whatever the input's keys hold.
+std::string printable(const std::string& text, std::size_t max_chars) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      out += '?';
+    } else {
+      out += c;
+    }
+  }
+  if (out.size() > max_chars) {
+    const std::size_t head = max_chars * 2 / 3;
+    const std::size_t tail = max_chars - head;
+    out = out.substr(0, head) + "..." + out.substr(out.size() - tail);
+  }
+  return out;
+}
+
 [[noreturn]] void throw_at(const std::string& where, const std::string& path,
                            const std::string& problem) {
-  std::string message = where + ": ";
-  if (!path.empty()) message += path + " ";
-  throw ConfigError(message + problem);
+  std::string message = printable(where, 200) + ": ";
+  if (!path.empty()) message += printable(path, 200) + " ";
+  throw ConfigError(message + printable(problem, 400));
 }
 
 // Shortest text that reads back as the same double; integral values are
@@ -225,6 +253,13 @@ void check_duplicates(const YAML::Node& node, const std::string& path,
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string key = key_text(it->first);
       const std::string p = join(path, key);
+      // yaml-cpp 0.7 reads "<<: *base" as a key named "<<"; say so rather
+      // than report an unknown key.
+      if (key == "<<" && it->first.Tag() == "?") {
+        throw_at(where(it->first), p,
+                 "is a merge key, which rvdsim does not support: write the keys out "
+                 "(an alias can give a whole mapping: key: *name)");
+      }
       const auto [prev, inserted] = seen.emplace(key, it->first.Mark());
       if (!inserted) {
         std::string first = "earlier";
@@ -240,6 +275,248 @@ void check_duplicates(const YAML::Node& node, const std::string& path,
       check_duplicates(*it, item_path(path, i), where, lines);
     }
   }
+}
+
+// ------------------------------------------------------ the first pass
+//
+// Before yaml-cpp builds a tree, its parser is run over the text once with
+// this handler, which sees every node as an event and stops at the first
+// bound passed. Aliases are counted, not followed: an anchor's expanded size
+// (nodes, scalar bytes, height) is known when its node closes, and an alias
+// adds that size. So the pass is linear in the text and a 300-byte "billion
+// laughs" stops at the node budget, and an alias inside its own anchor
+// (`a: &x [*x]`, which would make the tree a cycle) is seen as an alias to a
+// node still open.
+
+// Places a mark: "file:line:col" for a file, the --set text for an override.
+using Locate = std::function<std::string(const YAML::Mark&)>;
+
+class BoundedScan final : public YAML::EventHandler {
+ public:
+  explicit BoundedScan(Locate locate) : locate_(std::move(locate)) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnAnchor(const YAML::Mark&, const std::string& name) override { pending_name_ = name; }
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor, 0); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    leaf(mark, anchor, value.size());
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    if (anchor >= anchors_.size()) fail(mark, "is an alias to an unknown anchor");
+    const Anchor& a = anchors_[anchor];
+    if (a.open) {
+      fail(mark, "*" + a.name +
+                     " is an alias inside the node it names (a recursive alias): give the "
+                     "value itself");
+    }
+    add(mark, a.nodes, a.scalar_bytes, a.height);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Anchor {
+    std::string name;
+    bool open = false;
+    std::size_t nodes = 0;
+    std::size_t scalar_bytes = 0;
+    std::size_t height = 0;  // 0 a scalar, 1 a flat list or mapping, ...
+  };
+  struct Open {
+    YAML::anchor_t anchor;
+    std::size_t nodes_before;
+    std::size_t scalar_bytes_before;
+    std::size_t child_height;  // the tallest child so far
+  };
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& problem) const {
+    throw_at(locate_(mark), "", problem);
+  }
+
+  void define(YAML::anchor_t anchor) {
+    if (anchor == YAML::NullAnchor) return;
+    if (anchors_.size() <= anchor) anchors_.resize(anchor + 1);
+    anchors_[anchor] = Anchor{pending_name_, true, 0, 0, 0};
+  }
+
+  // A node of `nodes` nodes, `bytes` of scalar text and `height` levels of
+  // nesting below it, placed inside the open containers.
+  void add(const YAML::Mark& mark, std::size_t nodes, std::size_t bytes, std::size_t height) {
+    nodes_ += nodes;
+    scalar_bytes_ += bytes;
+    if (nodes_ > config_limits::kNodes) {
+      fail(mark, "the document holds more than " + std::to_string(config_limits::kNodes) +
+                     " values once its aliases are expanded (a scenario holds about 500)");
+    }
+    if (scalar_bytes_ > config_limits::kScalarBytes) {
+      fail(mark, "the document holds more than " + std::to_string(config_limits::kScalarBytes) +
+                     " bytes of text once its aliases are expanded");
+    }
+    if (stack_.size() + height > config_limits::kDepth) too_deep(mark);
+    if (!stack_.empty()) stack_.back().child_height = std::max(stack_.back().child_height, height);
+  }
+
+  [[noreturn]] void too_deep(const YAML::Mark& mark) const {
+    fail(mark, "the document nests mappings and lists more than " +
+                   std::to_string(config_limits::kDepth) + " levels deep (a scenario needs 6)");
+  }
+
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, std::size_t bytes) {
+    add(mark, 1, bytes, 0);
+    if (anchor == YAML::NullAnchor) return;
+    if (anchors_.size() <= anchor) anchors_.resize(anchor + 1);
+    anchors_[anchor] = Anchor{pending_name_, false, 1, bytes, 0};
+  }
+
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    define(anchor);
+    const std::size_t nodes_before = nodes_;
+    add(mark, 1, 0, 1);
+    // Stopping here also keeps yaml-cpp's recursive descent shallow.
+    if (stack_.size() >= config_limits::kDepth) too_deep(mark);
+    stack_.push_back(Open{anchor, nodes_before, scalar_bytes_, 0});
+  }
+
+  void close() {
+    const Open done = stack_.back();
+    stack_.pop_back();
+    const std::size_t height = done.child_height + 1;
+    if (!stack_.empty()) stack_.back().child_height = std::max(stack_.back().child_height, height);
+    if (done.anchor != YAML::NullAnchor) {
+      Anchor& a = anchors_[done.anchor];
+      a.open = false;
+      a.nodes = nodes_ - done.nodes_before;
+      a.scalar_bytes = scalar_bytes_ - done.scalar_bytes_before;
+      a.height = height;
+    }
+  }
+
+  Locate locate_;
+  std::string pending_name_;
+  std::vector<Anchor> anchors_;  // by yaml-cpp's anchor number (from 1)
+  std::vector<Open> stack_;
+  std::size_t nodes_ = 0;
+  std::size_t scalar_bytes_ = 0;
+};
+
+// Stops a parse at the first node of a second document, to say where it is.
+struct FoundSecondDocument {
+  YAML::Mark start;  // the document's first token ("---" when there is one)
+  YAML::Mark node;   // its first node
+};
+
+class SecondDocumentProbe final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { start_ = mark; }
+  void OnDocumentEnd() override { found(start_); }
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { found(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { found(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    found(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    found(mark);
+  }
+  void OnSequenceEnd() override { found(start_); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    found(mark);
+  }
+  void OnMapEnd() override { found(start_); }
+
+ private:
+  [[noreturn]] void found(const YAML::Mark& mark) const { throw FoundSecondDocument{start_, mark}; }
+  YAML::Mark start_ = YAML::Mark::null_mark();
+};
+
+// Checks the bounds of a YAML text before it is loaded: its size, one
+// document only, no recursive alias, the node and text budget after alias
+// expansion and the nesting depth. Throws ConfigError located by `locate`
+// (or prefixed by `what` when there is no place).
+void check_bounded(const std::string& text, const std::string& what, const Locate& locate) {
+  if (text.size() > config_limits::kDocumentBytes) {
+    throw ConfigError(what + ": is larger than " + std::to_string(config_limits::kDocumentBytes) +
+                      " bytes (512 KiB), the limit for a scenario or campaign");
+  }
+  std::istringstream in(text);
+  try {
+    YAML::Parser parser(in);
+    BoundedScan scan(locate);
+    if (!parser.HandleNextDocument(scan)) return;  // no document at all
+    // yaml-cpp's LoadAll would loop here for ever on a token the document
+    // parser does not consume (a lone ','): only one more document is
+    // started, and it is stopped at its first event.
+    if (!parser) return;
+    try {
+      SecondDocumentProbe probe;
+      parser.HandleNextDocument(probe);
+    } catch (const FoundSecondDocument& second) {
+      const auto at = static_cast<std::size_t>(second.start.pos);
+      const char c = second.start.pos >= 0 && at < text.size() ? text[at] : '\0';
+      if (c == ',' || c == ']' || c == '}') {
+        throw ConfigError(locate(second.start) + ": YAML syntax error: unexpected '" +
+                          std::string(1, c) + "' outside a flow list or mapping");
+      }
+      throw ConfigError(locate(second.node) + ": only one YAML document is allowed");
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(locate(e.mark) + ": only one YAML document is allowed");
+    }
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(locate(e.mark) + ": YAML syntax error: " + printable(e.msg, 200));
+  }
+}
+
+// Nodes, scalar bytes and depth of a loaded tree (aliases counted at every
+// place they appear), stopping past the bounds. For the tree after an
+// override: each piece was bounded, their sum is checked here.
+struct TreeSize {
+  std::size_t nodes = 0;
+  std::size_t scalar_bytes = 0;
+  bool too_deep = false;
+  bool over = false;  // past a bound: the counts are partial
+};
+
+void measure(const YAML::Node& node, std::size_t depth, TreeSize& size) {
+  if (size.over) return;
+  ++size.nodes;
+  if (node.IsScalar()) size.scalar_bytes += node.Scalar().size();
+  if (size.nodes > config_limits::kNodes || size.scalar_bytes > config_limits::kScalarBytes) {
+    size.over = true;
+    return;
+  }
+  if (!node.IsMap() && !node.IsSequence()) return;
+  if (depth + 1 > config_limits::kDepth) {
+    size.too_deep = size.over = true;
+    return;
+  }
+  for (auto it = node.begin(); it != node.end() && !size.over; ++it) {
+    if (node.IsMap()) {
+      measure(it->first, depth + 1, size);
+      measure(it->second, depth + 1, size);
+    } else {
+      measure(*it, depth + 1, size);
+    }
+  }
+}
+
+// An empty mapping or list with the style and tag of `like`.
+YAML::Node empty_like(const YAML::Node& like) {
+  YAML::Node copy(like.IsMap() ? YAML::NodeType::Map : YAML::NodeType::Sequence);
+  copy.SetStyle(like.Style());
+  copy.SetTag(like.Tag());
+  return copy;
 }
 
 // One step of an override key path: "legs" or "2" from "legs.2", or an
@@ -346,7 +623,12 @@ std::string ConfigNode::where_of(const YAML::Node& node, const std::string& full
     if (it != doc_->override_origin_.end()) return it->second;
     if (p.empty()) break;
   }
-  return mark_text(doc_->file_, node.Mark());
+  YAML::Mark mark = node.Mark();
+  if (mark.is_null()) {
+    const auto copied = doc_->copied_mark_.find(full_path);
+    if (copied != doc_->copied_mark_.end()) mark = copied->second;
+  }
+  return mark_text(doc_->file_, mark);
 }
 
 void ConfigNode::fail(const std::string& key, const std::string& problem) const {
@@ -597,31 +879,35 @@ ConfigDocument ConfigDocument::load(const std::string& file,
     std::string why = err != 0 ? std::string(" (") + std::strerror(err) + ")" : std::string();
     throw ConfigError(file + ": cannot read file" + why);
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read at most one byte past the limit: a huge file (or /dev/zero) is
+  // refused without being read whole.
+  std::string text;
+  char buffer[1 << 16];
+  while (text.size() <= config_limits::kDocumentBytes && in.read(buffer, sizeof buffer).gcount()) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw ConfigError(file + ": cannot read file");
-  return parse(text.str(), file, overrides);
+  return parse(text, file, overrides);
 }
 
 ConfigDocument ConfigDocument::parse(const std::string& text, const std::string& name,
                                      const std::vector<std::string>& overrides) {
   ConfigDocument doc;
   doc.file_ = name;
-  std::vector<YAML::Node> docs;
+  // Bounds first: yaml-cpp's tree and the walks below follow aliases.
+  check_bounded(text, name, [&](const YAML::Mark& mark) { return mark_text(name, mark); });
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    // One document, as check_bounded made sure (not LoadAll: it never
+    // returns on some inputs).
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(mark_text(name, e.mark) + ": YAML syntax error: " + e.msg);
   }
-  if (docs.size() > 1) {
-    // A second document would be silently ignored by a plain Load.
-    throw ConfigError(mark_text(name, docs[1].Mark()) + ": only one YAML document is allowed");
+  if (!root.IsMap()) {
+    throw ConfigError(mark_text(name, root.Mark()) + ": the top level must be a mapping");
   }
-  if (docs.empty() || !docs[0].IsMap()) {
-    const YAML::Mark mark = docs.empty() ? YAML::Mark::null_mark() : docs[0].Mark();
-    throw ConfigError(mark_text(name, mark) + ": the top level must be a mapping");
-  }
-  doc.tree_.reset(docs[0]);
+  doc.tree_.reset(root);
   check_duplicates(
       doc.tree_, "", [&](const YAML::Node& key) { return mark_text(name, key.Mark()); }, true);
   for (const auto& o : overrides) doc.apply_override(o);
@@ -636,63 +922,150 @@ void ConfigDocument::mark_used(const std::string& path) const {
   used_->insert(path);
 }
 
+namespace {
+
+// "--set key=value" for messages: one line, and short even when the
+// override is not (a 60 000-level key path is 120 KB).
+std::string override_origin(const std::string& assignment) {
+  return "--set " + printable(assignment, 160);
+}
+
+// Applies one override by rebuilding the mappings and lists on its key path
+// (copy on write) instead of assigning through yaml-cpp's shared nodes: a
+// key reached through an alias is a node shared with the anchor and every
+// other alias, and assigning to it would change all of them. The copies
+// keep the originals' style, tag, order and children, so the dumped tree is
+// unchanged but for the one value.
+class OverrideWriter {
+ public:
+  OverrideWriter(const std::string& origin, const std::string& key,
+                 const std::vector<PathStep>& steps, const YAML::Node& value)
+      : origin_(origin), key_(key), steps_(steps), value_(value) {}
+
+  // The new root (a mapping).
+  YAML::Node apply(const YAML::Node& root) {
+    copied_.emplace_back("", root.Mark());
+    return rebuilt(root, 0, "");
+  }
+
+  const std::string& path() const { return path_; }  // of the value set
+  const std::vector<std::string>& created() const { return created_; }
+  const std::vector<std::pair<std::string, YAML::Mark>>& copied() const { return copied_; }
+
+ private:
+  // A copy of `container` (a mapping or list at `path`) with step i of the
+  // key path and everything below it replaced.
+  YAML::Node rebuilt(const YAML::Node& container, std::size_t i, const std::string& path) {
+    const PathStep& step = steps_[i];
+    YAML::Node copy = empty_like(container);
+    if (container.IsSequence()) {
+      const auto index = index_of(step.text);
+      if (!index) throw_at(origin_, path, "is a list; '" + step.text + "' is not an index");
+      if (*index >= container.size()) {
+        throw_at(origin_, path,
+                 "has " + std::to_string(container.size()) + " items, no index " + step.text);
+      }
+      const std::string item = item_path(path, *index);
+      std::size_t k = 0;
+      for (auto it = container.begin(); it != container.end(); ++it, ++k) {
+        if (k == *index) {
+          copy.push_back(below(*it, i, item, false));
+        } else {
+          copy.push_back(*it);
+        }
+      }
+      return copy;
+    }
+    if (step.bracketed) throw_at(origin_, path, "is not a list");
+    const std::string child = join(path, step.text);
+    bool found = false;
+    for (auto it = container.begin(); it != container.end(); ++it) {
+      if (!found && it->first.IsScalar() && it->first.Scalar() == step.text) {
+        found = true;
+        copy.force_insert(it->first, below(it->second, i, child, true));
+      } else {
+        copy.force_insert(it->first, it->second);
+      }
+    }
+    if (!found) copy.force_insert(step.text, below(YAML::Node(), i, child, true));
+    return copy;
+  }
+
+  // What goes at step i (path `path`) in place of `current`.
+  YAML::Node below(const YAML::Node& current, std::size_t i, const std::string& path,
+                   bool in_mapping) {
+    if (i + 1 == steps_.size()) {
+      path_ = path;
+      return value_;
+    }
+    if (in_mapping && (!current.IsDefined() || current.IsNull())) {
+      // Make the missing level; check_unused reports it if nobody reads it.
+      created_.push_back(path);
+      return rebuilt(YAML::Node(YAML::NodeType::Map), i + 1, path);
+    }
+    if (!current.IsMap() && !current.IsSequence()) {
+      throw_at(origin_, path, "is not a mapping or a list, cannot set " + key_);
+    }
+    copied_.emplace_back(path, current.Mark());
+    return rebuilt(current, i + 1, path);
+  }
+
+  const std::string& origin_;
+  const std::string& key_;
+  const std::vector<PathStep>& steps_;
+  const YAML::Node& value_;
+  std::string path_;
+  std::vector<std::string> created_;
+  std::vector<std::pair<std::string, YAML::Mark>> copied_;
+};
+
+}  // namespace
+
 void ConfigDocument::apply_override(const std::string& assignment) {
-  const std::string origin = "--set " + assignment;
+  const std::string origin = override_origin(assignment);
   const auto eq = assignment.find('=');
   const std::string key = eq == std::string::npos ? "" : trim(assignment.substr(0, eq));
   if (key.empty()) throw ConfigError(origin + ": override must look like key.path=value");
+  // Bounded before it is split: a path's steps become nested mappings.
+  if (key.size() > config_limits::kKeyPathChars) {
+    throw ConfigError(origin + ": the key path is " + std::to_string(key.size()) +
+                      " characters long; at most " + std::to_string(config_limits::kKeyPathChars));
+  }
   const auto steps = split_key_path(key);
-  if (!steps) throw ConfigError(origin + ": '" + key + "' is not a valid key path");
+  if (!steps) throw ConfigError(origin + ": '" + printable(key, 80) + "' is not a valid key path");
+  if (steps->size() > config_limits::kKeyPathSteps) {
+    throw ConfigError(origin + ": the key path has " + std::to_string(steps->size()) +
+                      " levels; at most " + std::to_string(config_limits::kKeyPathSteps));
+  }
 
+  const std::string value_text = assignment.substr(eq + 1);
+  check_bounded(value_text, origin, [&](const YAML::Mark&) { return origin; });
   YAML::Node value;
   try {
-    value.reset(YAML::Load(assignment.substr(eq + 1)));
+    value.reset(YAML::Load(value_text));
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ": YAML syntax error: " + e.msg);
   }
-  // Walk down with reset(): assigning one Node handle to another would
-  // overwrite the node it points at instead of moving the handle.
-  YAML::Node cur;
-  cur.reset(tree_);
-  std::string path;
-  std::vector<std::string> created;
-  for (std::size_t i = 0; i < steps->size(); ++i) {
-    const PathStep& step = (*steps)[i];
-    const bool last = i + 1 == steps->size();
-    if (cur.IsSequence()) {
-      const auto index = index_of(step.text);
-      if (!index) throw_at(origin, path, "is a list; '" + step.text + "' is not an index");
-      if (*index >= cur.size()) {
-        throw_at(origin, path,
-                 "has " + std::to_string(cur.size()) + " items, no index " + step.text);
-      }
-      path = item_path(path, *index);
-      // Const lookup: never grows the list.
-      YAML::Node item = static_cast<const YAML::Node&>(cur)[*index];
-      if (last) {
-        item = value;  // rebinds the list element to the new value
-      } else {
-        cur.reset(item);
-      }
-    } else {
-      if (step.bracketed) throw_at(origin, path, "is not a list");
-      path = join(path, step.text);
-      if (last) {
-        cur[step.text] = value;
-      } else {
-        const auto entry = find_entry(cur, step.text);
-        if (!entry || entry->value.IsNull()) {
-          // Make the missing level; check_unused reports it if nobody reads it.
-          cur[step.text] = YAML::Node(YAML::NodeType::Map);
-          created.push_back(path);
-        }
-        YAML::Node next = find_entry(cur, step.text)->value;
-        cur.reset(next);
-      }
-    }
-    if (!last && !cur.IsMap() && !cur.IsSequence()) {
-      throw_at(origin, path, "is not a mapping or a list, cannot set " + key);
-    }
+
+  OverrideWriter writer(origin, key, *steps, value);
+  YAML::Node root = writer.apply(tree_);
+  const std::string& path = writer.path();
+  check_duplicates(
+      value, path, [&](const YAML::Node&) { return origin; }, false);
+  TreeSize size;
+  measure(root, 0, size);
+  if (size.too_deep) {
+    throw ConfigError(origin + ": the scenario would nest mappings and lists more than " +
+                      std::to_string(config_limits::kDepth) + " levels deep");
+  }
+  if (size.over) {
+    throw ConfigError(origin + ": the scenario would hold more than " +
+                      std::to_string(config_limits::kNodes) + " values or " +
+                      std::to_string(config_limits::kScalarBytes) + " bytes of text");
+  }
+  tree_.reset(root);
+  for (const auto& [path, mark] : writer.copied()) {
+    if (!copied_mark_.count(path)) copied_mark_[path] = mark;
   }
 
   // This override now owns the path and everything under it; earlier origins
@@ -705,9 +1078,7 @@ void ConfigDocument::apply_override(const std::string& assignment) {
     }
   }
   override_origin_[path] = origin;
-  for (const auto& p : created) override_origin_[p] = origin;
-  check_duplicates(
-      value, path, [&](const YAML::Node&) { return origin; }, false);
+  for (const auto& p : writer.created()) override_origin_[p] = origin;
 }
 
 void ConfigDocument::check_unused() const {

@@ -7,10 +7,17 @@
 // as unknown. Command-line overrides (--set a.b.c=value) are applied to the
 // tree before reading and are validated the same way; problems in them are
 // located as "--set a.b.c=value".
+//
+// The text is bounded before anything else looks at it (docs/scenario.md,
+// "Limits"): its size, its nodes and scalar text once aliases are expanded,
+// its nesting, one document only, no recursive aliases, no merge keys, and
+// the length of override key paths. Anchors and aliases are allowed; an
+// override of a key reached through an alias changes that key alone.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <limits>
@@ -39,6 +46,21 @@ struct Range {
   static Range between(double lo, double hi) { return {lo, hi}; }
   static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity()}; }
 };
+
+// What a scenario (or campaign) document may hold. The shipped configs need
+// at most 9.7 KB, 473 nodes, 3.5 KB of scalar text and 6 levels of nesting:
+// the bounds below are 50 to 150 times that, the depth 5 times. The text
+// size is what keeps the worst input quick: yaml-cpp holds every token of
+// an unclosed flow collection (512 KiB of '[' take 0.4 s and 140 MB to
+// refuse; 1 MiB twice that). docs/scenario.md, "Limits".
+namespace config_limits {
+inline constexpr std::size_t kDocumentBytes = 512 * 1024;  // the file or --set text
+inline constexpr std::size_t kNodes = 50000;               // after alias expansion
+inline constexpr std::size_t kScalarBytes = 512 * 1024;    // after alias expansion
+inline constexpr std::size_t kDepth = 32;                  // nested mappings and lists
+inline constexpr std::size_t kKeyPathChars = 256;          // --set key path
+inline constexpr std::size_t kKeyPathSteps = 32;           // --set key path levels
+}  // namespace config_limits
 
 class ConfigDocument;
 
@@ -135,6 +157,10 @@ class ConfigDocument {
   std::string file_;
   YAML::Node tree_;
   std::map<std::string, std::string> override_origin_;  // key path -> "--set k=v"
+  // An override rebuilds the mappings and lists on its path (so a key reached
+  // through an alias changes alone); the copies have no position of their
+  // own, so the original's is kept here by key path.
+  std::map<std::string, YAML::Mark> copied_mark_;
   std::shared_ptr<std::set<std::string>> used_ = std::make_shared<std::set<std::string>>();
 };
 

@@ -767,5 +767,217 @@ TEST(ConfigOverrides, DumpShowsOverriddenTree) {
   EXPECT_EQ(again.root().child("extra").text("k"), "v");
 }
 
+// ------------------------------------------------- hostile documents
+//
+// Each of these crashed, hung or ran out of memory before the document was
+// bounded (docs/scenario.md, "Limits"); each must now be one located line.
+
+// "a: &a [x, x, ...]\nb: &b [*a, *a, ...]\n..." : 9^levels values from a few
+// hundred bytes.
+std::string laughs(int levels) {
+  std::string text = "l0: &l0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < levels; ++i) {
+    // (Appended piece by piece: g++ 12 warns, wrongly, on "*l" + to_string.)
+    const std::string name = std::to_string(i);
+    std::string prev = "*l";
+    prev += std::to_string(i - 1);
+    text += "l";
+    text += name;
+    text += ": &l";
+    text += name;
+    text += " [";
+    for (int k = 0; k < 9; ++k) {
+      if (k > 0) text += ", ";
+      text += prev;
+    }
+    text += "]\n";
+  }
+  return text;
+}
+
+std::string nested_lists(std::size_t levels) {
+  return std::string(levels, '[') + std::string(levels, ']');
+}
+
+TEST(ConfigHostile, RecursiveAliasRefused) {
+  EXPECT_EQ(error_of([] { ConfigDocument::parse("a: &x [*x]\n", "test.yaml"); }),
+            "test.yaml:1:8: *x is an alias inside the node it names (a recursive alias): give "
+            "the value itself");
+  EXPECT_EQ(error_of([] { ConfigDocument::parse("a:\n  b: &m\n    c: *m\n", "test.yaml"); }),
+            "test.yaml:3:8: *m is an alias inside the node it names (a recursive alias): give "
+            "the value itself");
+  EXPECT_EQ(error_of([] { scenario({"chaser.r0_m=&x [1, *x]"}); }),
+            "--set chaser.r0_m=&x [1, *x]: *x is an alias inside the node it names (a recursive "
+            "alias): give the value itself");
+}
+
+TEST(ConfigHostile, AliasExpansionBounded) {
+  // 9^4 values: fine. 9^9: refused at the alias where the budget runs out.
+  EXPECT_NO_THROW(ConfigDocument::parse(laughs(4), "test.yaml"));
+  const std::string what = error_of([] { ConfigDocument::parse(laughs(9), "test.yaml"); });
+  EXPECT_EQ(what,
+            "test.yaml:5:35: the document holds more than 50000 values once its aliases are "
+            "expanded (a scenario holds about 500)");
+  // Long text repeated by aliases counts by its expanded size too.
+  const std::string text = "a: &t " + std::string(100000, 'z') + "\nb: [" +
+                           std::string("*t, *t, *t, *t, *t, *t, *t, *t, *t, *t, *t") + "]\n";
+  EXPECT_EQ(error_of([&] { ConfigDocument::parse(text, "test.yaml"); }),
+            "test.yaml:2:21: the document holds more than 524288 bytes of text once its "
+            "aliases are expanded");
+}
+
+TEST(ConfigHostile, DocumentSizeBounded) {
+  // Exactly at the limit is fine, one byte more is not.
+  std::string text = "a: 1\n#";
+  text += std::string(config_limits::kDocumentBytes - text.size(), 'c');
+  EXPECT_NO_THROW(ConfigDocument::parse(text, "big.yaml"));
+  text += 'c';
+  EXPECT_EQ(error_of([&] { ConfigDocument::parse(text, "big.yaml"); }),
+            "big.yaml: is larger than 524288 bytes (512 KiB), the limit for a scenario or "
+            "campaign");
+}
+
+TEST(ConfigHostile, NestingBounded) {
+  // The root mapping and 31 lists: 32 levels.
+  EXPECT_NO_THROW(ConfigDocument::parse("a: " + nested_lists(31) + "\n", "test.yaml"));
+  EXPECT_EQ(error_of([] { ConfigDocument::parse("a: " + nested_lists(32) + "\n", "test.yaml"); }),
+            "test.yaml:1:35: the document nests mappings and lists more than 32 levels deep (a "
+            "scenario needs 6)");
+  // yaml-cpp's own guard said "bad file" after a second of scanning.
+  EXPECT_EQ(
+      error_of([] { ConfigDocument::parse("a: " + nested_lists(100000) + "\n", "test.yaml"); }),
+      "test.yaml:1:35: the document nests mappings and lists more than 32 levels deep (a "
+      "scenario needs 6)");
+  // Depth after expansion: two shallow halves joined by an alias.
+  const std::string halves = "a: &h " + nested_lists(20) + "\nb: " + std::string(20, '[') + "*h" +
+                             std::string(20, ']') + "\n";
+  EXPECT_EQ(error_of([&] { ConfigDocument::parse(halves, "test.yaml"); }),
+            "test.yaml:2:24: the document nests mappings and lists more than 32 levels deep (a "
+            "scenario needs 6)");
+}
+
+TEST(ConfigHostile, LoneCommaIsASyntaxError) {
+  // yaml-cpp's LoadAll never returns on these (memory grows without end).
+  EXPECT_EQ(error_of([] { ConfigDocument::parse(",", "test.yaml"); }),
+            "test.yaml:1:1: YAML syntax error: unexpected ',' outside a flow list or mapping");
+  EXPECT_EQ(error_of([] { ConfigDocument::parse(",\nsim: 1\n", "test.yaml"); }),
+            "test.yaml:1:1: YAML syntax error: unexpected ',' outside a flow list or mapping");
+  EXPECT_EQ(error_of([] { scenario({"sim.seed=,"}); }),
+            "--set sim.seed=,: YAML syntax error: unexpected ',' outside a flow list or mapping");
+}
+
+TEST(ConfigHostile, SecondDocumentFoundWithoutLoadAll) {
+  EXPECT_EQ(error_of([] { ConfigDocument::parse("a: 1\n...\nb: 2\n", "test.yaml"); }),
+            "test.yaml:3:1: only one YAML document is allowed");
+  EXPECT_EQ(error_of([] { ConfigDocument::parse("a: 1\n--- [x]\n", "test.yaml"); }),
+            "test.yaml:2:5: only one YAML document is allowed");
+  // One document with its markers is fine.
+  EXPECT_NO_THROW(ConfigDocument::parse("---\na: 1\n...\n", "test.yaml"));
+}
+
+TEST(ConfigHostile, MergeKeyRefusedByName) {
+  EXPECT_EQ(error_of([] { ConfigDocument::parse("base: &b {k: 1}\nx:\n  <<: *b\n", "t.yaml"); }),
+            "t.yaml:3:3: x.<< is a merge key, which rvdsim does not support: write the keys out "
+            "(an alias can give a whole mapping: key: *name)");
+  EXPECT_EQ(error_of([] { scenario({"chaser={<<: {mass_kg: 1}}"}); }),
+            "--set chaser={<<: {mass_kg: 1}}: chaser.<< is a merge key, which rvdsim does not "
+            "support: write the keys out (an alias can give a whole mapping: key: *name)");
+}
+
+TEST(ConfigHostile, KeyPathBounded) {
+  // 60 000 levels took 95 s and 14 GB and gave a 120 KB message.
+  std::string deep = "a";
+  for (int i = 1; i < 60000; ++i) deep += ".a";
+  const std::string what = error_of([&] { scenario({deep + "=1"}); });
+  EXPECT_LT(what.size(), 300u) << what;
+  EXPECT_NE(what.find(": the key path is 119999 characters long; at most 256"), std::string::npos)
+      << what;
+  std::string levels = "a";
+  for (int i = 1; i < 33; ++i) levels += ".a";
+  EXPECT_EQ(error_of([&] { scenario({levels + "=1"}); }),
+            "--set " + levels + "=1: the key path has 33 levels; at most 32");
+  // The value nests too: the created levels count.
+  EXPECT_EQ(error_of([] { scenario({"x.y=" + nested_lists(31)}); }),
+            "--set x.y=" + nested_lists(31) +
+                ": the scenario would nest mappings and lists more than 32 levels deep");
+}
+
+TEST(ConfigHostile, OverridesTogetherBounded) {
+  // Each value alone is within the budget; the tree they make is not.
+  std::string many = "[1";
+  for (int i = 1; i < 30000; ++i) many += ",1";
+  many += "]";
+  EXPECT_NO_THROW(scenario({"x=" + many}));
+  const std::string what = error_of([&] { scenario({"x=" + many, "y=" + many}); });
+  EXPECT_EQ(what.rfind("--set y=[1,1,1", 0), 0u) << what.substr(0, 200);
+  const std::string tail =
+      ": the scenario would hold more than 50000 values or 524288 bytes of text";
+  ASSERT_GT(what.size(), tail.size());
+  EXPECT_EQ(what.substr(what.size() - tail.size()), tail);
+  EXPECT_LT(what.size(), 300u);
+}
+
+TEST(ConfigHostile, ControlCharactersStayOnOneLine) {
+  const ConfigDocument doc = ConfigDocument::parse("\"a\\nb\": 1\n", "test.yaml");
+  EXPECT_EQ(error_of([&] { doc.check_unused(); }), "test.yaml:1:1: a\\nb is not a known key");
+  EXPECT_EQ(error_of([] { scenario({"sim.seed=\"x\ny\"\n---\nz"}); }),
+            "--set sim.seed=\"x\\ny\"\\n---\\nz: only one YAML document is allowed");
+}
+
+// ------------------------------------------------------- anchors, aliases
+
+const char* const kAliased =
+    "defaults: &d {k: 1, list: [1, 2]}\n"  // 1
+    "a: *d\n"                              // 2
+    "b: *d\n"                              // 3
+    "s: &s 5\n"                            // 4
+    "t: *s\n";                             // 5
+
+TEST(ConfigAliases, ReadThroughAliases) {
+  const ConfigDocument doc = ConfigDocument::parse(kAliased, "test.yaml");
+  EXPECT_DOUBLE_EQ(doc.root().child("b").number("k"), 1.0);
+  EXPECT_DOUBLE_EQ(doc.root().number("t"), 5.0);
+  // A problem inside an aliased value is placed at the anchored text.
+  EXPECT_EQ(error_of([&] { doc.root().child("b").text("nope"); }),
+            "test.yaml:1:11: b.nope is required");
+  // The dump writes every alias out.
+  EXPECT_EQ(doc.dump(),
+            "defaults: {k: 1, list: [1, 2]}\na: {k: 1, list: [1, 2]}\nb: {k: 1, list: [1, 2]}\ns: "
+            "5\nt: 5\n");
+}
+
+TEST(ConfigAliases, OverrideThroughAliasChangesThatKeyAlone) {
+  // Before, each of these changed defaults, a and b (or s and t) together.
+  const ConfigDocument doc =
+      ConfigDocument::parse(kAliased, "test.yaml", {"b.k=2", "a.list.1=7", "t=6"});
+  const ConfigNode root = doc.root();
+  EXPECT_DOUBLE_EQ(root.child("defaults").number("k"), 1.0);
+  EXPECT_DOUBLE_EQ(root.child("a").number("k"), 1.0);
+  EXPECT_DOUBLE_EQ(root.child("b").number("k"), 2.0);
+  EXPECT_EQ(root.child("defaults").numbers("list", 2), (std::vector<double>{1, 2}));
+  EXPECT_EQ(root.child("a").numbers("list", 2), (std::vector<double>{1, 7}));
+  EXPECT_EQ(root.child("b").numbers("list", 2), (std::vector<double>{1, 2}));
+  EXPECT_DOUBLE_EQ(root.number("s"), 5.0);
+  EXPECT_DOUBLE_EQ(root.number("t"), 6.0);
+  // The anchor itself is a key like any other.
+  const ConfigDocument anchor = ConfigDocument::parse(kAliased, "test.yaml", {"defaults.k=3"});
+  EXPECT_DOUBLE_EQ(anchor.root().child("defaults").number("k"), 3.0);
+  EXPECT_DOUBLE_EQ(anchor.root().child("a").number("k"), 1.0);
+  // The copies made on the way keep their places in the file.
+  EXPECT_EQ(error_of([&] { root.child("b").text("nope"); }), "test.yaml:1:11: b.nope is required");
+  EXPECT_EQ(error_of([&] { root.child("a").numbers("list", 3); }),
+            "test.yaml:1:27: a.list must be a list of 3 numbers");
+  EXPECT_EQ(error_of([&] { root.text("nope"); }), "test.yaml:1:1: nope is required");
+  EXPECT_EQ(error_of([&] { root.child("b").child("k"); }), "--set b.k=2: b.k must be a mapping");
+}
+
+TEST(ConfigAliases, OverrideKeepsStyleAndOrder) {
+  // The path's mappings and lists are rebuilt; the dump must not change but
+  // for the value.
+  const ConfigDocument plain = scenario();
+  const ConfigDocument set = scenario({"plan.legs.0.hold_s=10", "plan.weights.1=2.5"});
+  EXPECT_EQ(set.dump(), plain.dump());
+}
+
 }  // namespace
 }  // namespace rvd
