@@ -51,6 +51,12 @@ add_test(NAME cli.short_run_with_plots
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_run.sh $<TARGET_FILE:rvdsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.compare
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare.sh $<TARGET_FILE:rvdsim> ${PROJECT_SOURCE_DIR})
+# Hostile YAML (docs/scenario.md, "Limits, anchors and aliases"): recursive
+# aliases, a lone ',', billion laughs, 50 MB, deep nesting, a 60 000-level
+# --set path, merge keys, through run, --set and mc; overrides through an alias.
+add_test(NAME cli.hostile_yaml
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_yaml.sh ${expect} $<TARGET_FILE:rvdsim> ${nominal})
+set_tests_properties(cli.hostile_yaml PROPERTIES TIMEOUT 300)
 set_tests_properties(cli.compare cli.bad_override_type cli.missing_key_in_file cli.unknown_key_in_file cli.missing_file
   cli.out_of_range cli.short_run_with_plots cli.dry_mass_above_wet
   cli.eccentric_orbit_needs_nonlinear_truth PROPERTIES TIMEOUT 300)
