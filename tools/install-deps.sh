@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages rvdsim needs, only those missing. Runs
 # apt-get update once before installing. Needs root (or sudo) to install.
+# Also adds a deb-src entry for the running Debian release when there is
+# none: the scenario fuzzer builds yaml-cpp from its source package
+# (`apt-get source yaml-cpp`, fuzz/CMakeLists.txt).
 set -euo pipefail
 
 packages=(
@@ -9,7 +12,7 @@ packages=(
   libslicot-dev liblapack-dev libblas-dev
   liberfa-dev libgeographiclib-dev
   openmpi-bin libopenmpi-dev libhdf5-dev python3-h5py
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev dpkg-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
 )
@@ -21,19 +24,34 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
+# A source index for `apt-get source`, on Debian only.
+src_list=""
+. /etc/os-release 2>/dev/null || true
+if [ "${ID:-}" = debian ] && [ -n "${VERSION_CODENAME:-}" ] &&
+  ! grep -rqsE '^[[:space:]]*(deb-src[[:space:]]|Types:.*deb-src)' \
+    /etc/apt/sources.list /etc/apt/sources.list.d/; then
+  src_list=/etc/apt/sources.list.d/rvdsim-deb-src.sources
+fi
+
+if [ ${#missing[@]} -eq 0 ] && [ -z "$src_list" ]; then
   exit 0
 fi
 
-echo "rvdsim: installing missing packages: ${missing[*]}"
 if [ "$(id -u)" -eq 0 ]; then
   sudo=""
 elif command -v sudo >/dev/null 2>&1; then
   sudo="sudo"
 else
-  echo "rvdsim: need root (or sudo) to install: ${missing[*]}" >&2
+  echo "rvdsim: need root (or sudo) to install: ${missing[*]} ${src_list}" >&2
   exit 1
 fi
 export DEBIAN_FRONTEND=noninteractive
+if [ -n "$src_list" ]; then
+  echo "rvdsim: adding $src_list (deb-src for $VERSION_CODENAME, for apt-get source yaml-cpp)"
+  printf '%s\n' 'Types: deb-src' 'URIs: http://deb.debian.org/debian' \
+    "Suites: $VERSION_CODENAME $VERSION_CODENAME-updates" 'Components: main' \
+    'Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg' | $sudo tee "$src_list" >/dev/null
+fi
+[ ${#missing[@]} -eq 0 ] || echo "rvdsim: installing missing packages: ${missing[*]}"
 $sudo apt-get update -q
-$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+[ ${#missing[@]} -eq 0 ] || $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -115,10 +115,13 @@ void check_inertia(const ConfigNode& node, const std::string& key, const Mat3& J
 }  // namespace
 
 Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
-  const ConfigDocument doc = ConfigDocument::load(file, overrides);
+  return read_scenario(ConfigDocument::load(file, overrides));
+}
+
+Scenario read_scenario(const ConfigDocument& doc) {
   const ConfigNode root = doc.root();
   Scenario s;
-  s.name = file;
+  s.name = doc.file();
   read_run(root.child("sim"), s);
   read_orbit(root.child("orbit"), s.world.orbit);
   {

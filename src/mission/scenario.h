@@ -49,5 +49,8 @@ struct Scenario {
 
 // Reads and validates a scenario file; every problem is a ConfigError.
 Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides);
+// The same from a document already parsed (ConfigDocument::parse reads text:
+// the scenario fuzzer's way in).
+Scenario read_scenario(const ConfigDocument& doc);
 
 }  // namespace rvd
