@@ -8,12 +8,8 @@
 // A ConfigError is the expected answer to a bad input; it must be one line
 // and short. Anything else escaping (another exception, a crash, a sanitizer
 // report, a hang past -timeout, memory past -rss_limit_mb) is a finding.
-//
-// A RuntimeError from a reader is a configuration problem reported as a
-// runtime one (exit 1 instead of 2, e.g. sim.step_s=0.02 refused by the
-// sensor timing without naming the key). Those belong to the numeric
-// validation of the readers, not to the YAML layer fuzzed here, so they are
-// findings only with RVDSIM_FUZZ_STRICT=1 in the environment.
+// A RuntimeError from a reader is a finding too: it is a configuration
+// problem reported as a runtime one (exit 1 instead of 2, without the key).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -64,8 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (message.find('\n') != std::string::npos) finding("message is not one line", message);
     if (message.size() > 1000) finding("message longer than 1000 characters", message);
   } catch (const rvd::RuntimeError& e) {
-    static const bool strict = std::getenv("RVDSIM_FUZZ_STRICT") != nullptr;
-    if (strict) finding("a reader threw RuntimeError (exit 1) for a configuration", e.what());
+    finding("a reader threw RuntimeError (exit 1) for a configuration", e.what());
   }
   return 0;
 }
