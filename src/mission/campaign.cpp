@@ -1048,8 +1048,8 @@ class H5Writer {
   void data(hid_t parent, const std::string& name, hid_t type, const void* values,
             std::initializer_list<hsize_t> shape) {
     const std::vector<hsize_t> dims(shape);
-    const hid_t space = check(
-        H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "H5Screate");
+    const hid_t space =
+        check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "H5Screate");
     const hid_t d = H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, dcpl_, H5P_DEFAULT);
     herr_t written = 0;
     if (d >= 0 && dims[0] > 0) written = H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
