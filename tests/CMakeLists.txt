@@ -9,6 +9,12 @@ set(RVDSIM_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(RVDSIM_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${RVDSIM_TEST_TMPDIR})
 
+# Helpers every test executable shares (tests/support/): included as
+# "support/test_support.h".
+add_library(rvd_test_support INTERFACE)
+target_include_directories(rvd_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rvd_test_support INTERFACE rvd_common GTest::gtest)
+
 # One test executable per library folder; files are picked up by glob.
 function(rvdsim_test_suite name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -16,7 +22,7 @@ function(rvdsim_test_suite name)
     return()
   endif()
   add_executable(test_${name} ${sources})
-  target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(test_${name} PRIVATE ${ARGN} rvd_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(test_${name} PRIVATE
     RVDSIM_TEST_DATA_DIR="${RVDSIM_TEST_DATA_DIR}"
     RVDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -25,12 +25,13 @@
 
 #include "common/cw.h"
 #include "sim/integrator.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kMu = 3.986004418e14;  // m^3/s^2
-constexpr double kRadius = 6871e3;      // target orbit radius [m]
+using test::kMu;
+constexpr double kRadius = 6871e3;  // target orbit radius [m]
 const double kW = std::sqrt(kMu / (kRadius * kRadius * kRadius));
 const double kT = 2.0 * kPi / kW;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
@@ -81,11 +82,7 @@ Vec6 rk4_propagate(const Vec6& x0, double w, double duration, double h_max,
   return rk4_propagate(x0, w, 0.0, duration, h_max, [&](double) { return a; });
 }
 
-Vec6 state(double x, double y, double z, double vx, double vy, double vz) {
-  Vec6 s;
-  s << x, y, z, vx, vy, vz;
-  return s;
-}
+using test::state;
 
 // The CW system matrix written from the equations of motion in cw.h.
 Mat6 cw_a_matrix(double w) {

@@ -9,11 +9,12 @@
 
 #include "common/frames.h"
 #include "common/rotation.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kMu = 3.986004418e14;
+using test::kMu;
 constexpr double kArcsec = kPi / (180.0 * 3600.0);
 // Rate of the CIP in the GCRS: precession 3.1e-12 rad/s (2004" per century
 // in X) plus the nutation terms (periods >= 2 days; largest rates 13.66 d:
@@ -21,11 +22,7 @@ constexpr double kArcsec = kPi / (180.0 * 3600.0);
 constexpr double kPoleRateBound = 1e-11;
 
 // Measured values go to the XML report (--gtest_output=xml).
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", x);
-  return buf;
-}
+using test::sci;
 
 Epoch epoch_2025() {
   return epoch_from_utc(UtcDateTime{2025, 3, 20, 9, 1, 30.0});

@@ -10,15 +10,12 @@
 
 #include "common/error.h"
 #include "common/time.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", x);
-  return buf;
-}
+using test::sci;
 
 UtcDateTime utc(int y, int mo, int d, int h = 0, int mi = 0, double s = 0.0) {
   return UtcDateTime{y, mo, d, h, mi, s};

@@ -4,18 +4,15 @@
 #include <cmath>
 
 #include "gnc/curvilinear.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
 constexpr double kR = 6871.0e3;
-constexpr double kMu = 3.986004418e14;
+using test::kMu;
 
-Vec6 state(const Vec3& r, const Vec3& v) {
-  Vec6 s;
-  s << r, v;
-  return s;
-}
+using test::state;
 
 // A chaser on a coplanar circular orbit h below the target, theta ahead:
 // its Hill-frame state from the exact inertial geometry (independent of the

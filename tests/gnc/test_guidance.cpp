@@ -6,19 +6,16 @@
 
 #include "common/cw.h"
 #include "gnc/guidance.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kMu = 3.986004418e14;
-const double kW = std::sqrt(kMu / std::pow(6871.0e3, 3));  // 1.1085083e-3 rad/s
+using test::kMu;
+const double kW = test::kW_exact;  // sqrt(kMu / 6871 km^3)
 const double kT = 2.0 * kPi / kW;
 
-Vec6 state(const Vec3& r, const Vec3& v) {
-  Vec6 x;
-  x << r, v;
-  return x;
-}
+using test::state;
 
 // S1 at the drift speed of its altitude, S2 at rest (thesis Table 3.1).
 const Vec6 kS1 = state(Vec3(-3000.0 - 1.5 * kPi * 3000.0, 0, 3000), Vec3(1.5 * kW * 3000, 0, 0));

@@ -14,19 +14,16 @@
 #include "gnc/guidance_approach.h"
 #include "gnc/guidance_relative_lambert.h"
 #include "gnc/guidance_zemzev.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kW = 1.1085083e-3;
+using test::kW;
 constexpr double kPair = 2.0 / 3000.0;  // m/s^2
 const Vec3 kDock(-3.5, 0.0, 0.0);       // chaser centre of mass at contact (nominal vehicles)
 
-Vec6 state(const Vec3& r, const Vec3& v) {
-  Vec6 x;
-  x << r, v;
-  return x;
-}
+using test::state;
 
 StraightLineParams profile() {
   return {};

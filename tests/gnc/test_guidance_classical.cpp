@@ -10,17 +10,14 @@
 #include "common/cw.h"
 #include "common/error.h"
 #include "gnc/guidance_classical.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kW = 1.1085083e-3;
+using test::kW;
 
-Vec6 state(const Vec3& r, const Vec3& v) {
-  Vec6 x;
-  x << r, v;
-  return x;
-}
+using test::state;
 
 TEST(Apn, PlanarCommandIsNVcTimesTheLosRate) {
   // Without the CW terms (w = 0) and in the x-y plane: chaser at the origin

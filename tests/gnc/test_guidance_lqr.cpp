@@ -14,18 +14,15 @@
 #include "common/error.h"
 #include "gnc/guidance_lqr.h"
 #include "gnc/riccati.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kW = 1.1085083e-3;
+using test::kW;
 const double kT = 2.0 * kPi / kW;
 
-Vec6 state(const Vec3& r, const Vec3& v) {
-  Vec6 x;
-  x << r, v;
-  return x;
-}
+using test::state;
 
 const Vec6 kS1 = state(Vec3(-3000.0 - 1.5 * kPi * 3000.0, 0, 3000), Vec3(1.5 * kW * 3000, 0, 0));
 const Vec6 kS2 = state(Vec3(-3000, 0, 0), Vec3::Zero());
@@ -44,30 +41,8 @@ Eigen::Matrix<double, 6, 3> input_matrix() {
   return b;
 }
 
-struct Flight {
-  Vec6 end;
-  double dv = 0.0;
-  double max_accel = 0.0;
-};
-
-// The command is held for 1 s steps (the flight software's cycle); the last
-// step is shortened to end exactly at `duration`.
-template <class Law>
-Flight fly(const Vec6& start, double duration, Law law) {
-  Flight f;
-  Vec6 x = start;
-  double t = 0.0;
-  while (t < duration) {
-    const double h = std::min(1.0, duration - t);
-    const Vec3 a = law(x, t);
-    f.dv += a.cwiseAbs().sum() * h;
-    f.max_accel = std::max(f.max_accel, a.cwiseAbs().maxCoeff());
-    x = cw_propagate(x, kW, h, a);
-    t += h;
-  }
-  f.end = x;
-  return f;
-}
+using Flight = test::CwFlight;
+using test::fly_cw;
 
 double pos_err(const Vec6& x, const Vec6& t) {
   return (x.head<3>() - t.head<3>()).norm();
@@ -128,7 +103,7 @@ TEST(LqrGuidance, WithFeedforwardANominalStartFliesExactlyTheReference) {
                                                  std::tuple{radial_leg(), kS3, 1.3856, "S2-S3"}}) {
     EXPECT_EQ(g.accel(leg.start, leg, 0.0), leg.gamma) << name;
     const Flight f =
-        fly(leg.start, kT, [&](const Vec6& x, double t) { return g.accel(x, leg, t); });
+        fly_cw(leg.start, kT, [&](const Vec6& x, double t) { return g.accel(x, leg, t); });
     std::printf("LQR with feedforward %s: %.3e m, %.3e m/s, dV %.5f m/s (ideal %.4f)\n", name,
                 pos_err(f.end, target), vel_err(f.end, target), f.dv, ideal);
     EXPECT_LT(pos_err(f.end, target), 1e-6) << name;
@@ -154,10 +129,10 @@ TEST(LqrGuidance, WithoutFeedforwardTheThrustComesFromAStandingLag) {
                                                  std::tuple{radial_leg(), kS3, 1.3856, "S2-S3"}}) {
     const Vec6 e_ss = acl.partialPivLu().solve(B * leg.gamma);
     const auto law = [&](const Vec6& x, double t) { return g.accel(x, leg, t); };
-    const Flight half = fly(leg.start, kT / 2, law);
+    const Flight half = fly_cw(leg.start, kT / 2, law);
     const Vec6 e = half.end - reference_state(leg, kW, kT / 2);
     EXPECT_LT((e - e_ss).norm(), 1.0 * lambda_max * e_ss.norm()) << name;
-    const Flight f = fly(leg.start, kT, law);
+    const Flight f = fly_cw(leg.start, kT, law);
     std::printf(
         "LQR without feedforward %s: lag %.3f m (predicted %.3f m); at T %.3e m, %.3e m/s, "
         "dV %.5f m/s (ideal %.4f)\n",
@@ -166,7 +141,7 @@ TEST(LqrGuidance, WithoutFeedforwardTheThrustComesFromAStandingLag) {
     // At T the reference is still thrusting: the end state is the lag.
     EXPECT_NEAR(pos_err(f.end, target), e_ss.head<3>().norm(), lambda_max * e_ss.norm()) << name;
     // Once the reference stops on the waypoint, the lag is removed.
-    const Flight settled = fly(leg.start, kT + 2000.0, law);
+    const Flight settled = fly_cw(leg.start, kT + 2000.0, law);
     std::printf("  %.0f s later: %.3e m, %.3e m/s, dV %.5f m/s\n", 2000.0,
                 pos_err(settled.end, target), vel_err(settled.end, target), settled.dv);
     EXPECT_LT(pos_err(settled.end, target), 1e-3 * e_ss.head<3>().norm()) << name;
@@ -179,7 +154,7 @@ TEST(LqrGuidance, OffNominalStartIsPulledOntoTheReference) {
   Vec6 start = kS1;
   start.head<3>() += Vec3(20.0, 0.0, -15.0);
   start.tail<3>() += Vec3(0.02, 0.0, 0.01);
-  const Flight f = fly(start, kT, [&](const Vec6& x, double t) { return g.accel(x, leg, t); });
+  const Flight f = fly_cw(start, kT, [&](const Vec6& x, double t) { return g.accel(x, leg, t); });
   std::printf("LQR off-nominal S1-S2: %.3e m, %.3e m/s, dV %.5f m/s\n", pos_err(f.end, kS2),
               vel_err(f.end, kS2), f.dv);
   // After 5668 s the initial error (slowest pole ~1e-2 1/s) has decayed by
@@ -202,7 +177,7 @@ TEST(LqrGuidance, SaturationLimitsEachAxis) {
   ASSERT_EQ(u.y(), 0.0);                     // and none on H-bar
   for (int i = 0; i < 3; ++i) EXPECT_EQ(a[i], std::clamp(u[i], -2.0 / 3000.0, 2.0 / 3000.0)) << i;
   const Flight f =
-      fly(start, kT, [&](const Vec6& x, double t) { return limited.accel(x, leg, t); });
+      fly_cw(start, kT, [&](const Vec6& x, double t) { return limited.accel(x, leg, t); });
   std::printf("LQR S2-S3 from 100 m off, saturated at %.3g m/s^2: %.3e m, %.3e m/s, dV %.4f m/s\n",
               2.0 / 3000.0, pos_err(f.end, kS3), vel_err(f.end, kS3), f.dv);
   EXPECT_LE(f.max_accel, 2.0 / 3000.0);

@@ -13,18 +13,15 @@
 #include "common/cw.h"
 #include "common/error.h"
 #include "gnc/guidance_relative_lambert.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kW = 1.1085083e-3;
+using test::kW;
 const double kT = 2.0 * kPi / kW;
 
-Vec6 state(const Vec3& r, const Vec3& v) {
-  Vec6 x;
-  x << r, v;
-  return x;
-}
+using test::state;
 
 const Vec6 kS1 = state(Vec3(-3000.0 - 1.5 * kPi * 3000.0, 0, 3000), Vec3(1.5 * kW * 3000, 0, 0));
 const Vec6 kS2 = state(Vec3(-3000, 0, 0), Vec3::Zero());

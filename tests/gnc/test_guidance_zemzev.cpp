@@ -11,18 +11,15 @@
 #include "common/cw.h"
 #include "common/error.h"
 #include "gnc/guidance_zemzev.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kW = 1.1085083e-3;  // rad/s, mission-numbers.md
+using test::kW;
 const double kT = 2.0 * kPi / kW;
 
-Vec6 state(const Vec3& r, const Vec3& v) {
-  Vec6 x;
-  x << r, v;
-  return x;
-}
+using test::state;
 
 // S1 at the drift speed of its altitude (x exactly -3000 - 1.5 pi 3000, the
 // rounded -17137.2 of Table 3.1 is 3 cm off), S2 and S3 at rest.
@@ -37,37 +34,8 @@ ReferenceLeg radial_leg() {
   return {kS2, Vec3(0, 0, radial_transfer_gamma_z(kW, 2500.0)), kT};
 }
 
-struct Flight {
-  Vec6 end;
-  double dv = 0.0;         // sum over axes of |a| dt
-  double max_accel = 0.0;  // largest |a| on any axis
-  Vec3 last_command = Vec3::Zero();
-  double last_command_t_go = 0.0;
-};
-
-// Closed loop on the CW plant: the law is evaluated every second and its
-// command held until the next evaluation (the flight software's PWM cycle);
-// the last step is shortened so the flight ends exactly at `duration`.
-template <class Law>
-Flight fly(const Vec6& start, double duration, Law law, double w = kW) {
-  Flight f;
-  Vec6 x = start;
-  double t = 0.0;
-  while (t < duration) {
-    const double h = std::min(1.0, duration - t);
-    const Vec3 a = law(x, t);
-    if (a != Vec3::Zero()) {
-      f.last_command = a;
-      f.last_command_t_go = duration - t;
-    }
-    f.dv += a.cwiseAbs().sum() * h;
-    f.max_accel = std::max(f.max_accel, a.cwiseAbs().maxCoeff());
-    x = cw_propagate(x, w, h, a);
-    t += h;
-  }
-  f.end = x;
-  return f;
-}
+using Flight = test::CwFlight;
+using test::fly_cw;
 
 double pos_err(const Vec6& x, const Vec6& target) {
   return (x.head<3>() - target.head<3>()).norm();
@@ -181,8 +149,8 @@ TEST(ZemZevClassical, ShortTransferArrivesWithinWhatTheFinalCoastLeaves) {
   p.min_t_go_s = 10.0;
   const double T = 0.15 * kT;
   const Vec6 start = state(Vec3(-800, 5, -10), Vec3::Zero());
-  const Flight f =
-      fly(start, T, [&](const Vec6& x, double t) { return zem_zev_accel(x, kS3, kW, T - t, p); });
+  const Flight f = fly_cw(
+      start, T, [&](const Vec6& x, double t) { return zem_zev_accel(x, kS3, kW, T - t, p); });
   const double a_c = f.last_command.norm(), t_c = f.last_command_t_go;
   std::printf(
       "classical ZEM/ZEV 300 m in %.0f s: %.4f m, %.5f m/s, dV %.4f m/s (coast from "
@@ -207,7 +175,7 @@ TEST(ZemZevClassical, OverOneOrbitTheDoubleIntegratorCorrectionRunsAway) {
   EXPECT_GT(4 * std::sin(theta - 0.01) / kW - 3 * (theta - 0.01) / kW, 0.0);
   for (const auto& [start, target, ideal, name] :
        {std::tuple{kS1, kS2, 1.6628, "S1-S2"}, std::tuple{kS2, kS3, 1.3856, "S2-S3"}}) {
-    const Flight f = fly(start, kT, [&](const Vec6& x, double t) {
+    const Flight f = fly_cw(start, kT, [&](const Vec6& x, double t) {
       return zem_zev_accel(x, target, kW, kT - t, {});
     });
     std::printf("classical ZEM/ZEV %s over T: %.4g m, %.4g m/s, dV %.1f m/s, max |a| %.2f m/s^2\n",
@@ -217,7 +185,7 @@ TEST(ZemZevClassical, OverOneOrbitTheDoubleIntegratorCorrectionRunsAway) {
     // With a thruster-sized limit it cannot even come back.
     ZemZevParams sat;
     sat.max_accel_mps2 = 2.0 / 3000.0;
-    const Flight g = fly(start, kT, [&](const Vec6& x, double t) {
+    const Flight g = fly_cw(start, kT, [&](const Vec6& x, double t) {
       return zem_zev_accel(x, target, kW, kT - t, sat);
     });
     std::printf("  saturated at %.3g m/s^2: %.4g m, %.4g m/s, dV %.3f m/s\n", sat.max_accel_mps2,
@@ -294,7 +262,7 @@ TEST(ZemZevModified, ClosedLoopTransfersEndOnTheWaypoints) {
     const auto law = [&](const Vec6& x, double t) {
       return modified_zem_zev_accel(x, leg, kW, t, p);
     };
-    const Flight f = fly(leg.start, kT, law);
+    const Flight f = fly_cw(leg.start, kT, law);
     const double g = leg.gamma.norm();
     std::printf("modified ZEM/ZEV Tp %.0f s %s: %.3e m, %.3e m/s, dV %.5f m/s (ideal %.4f)\n", tp,
                 name, pos_err(f.end, target), vel_err(f.end, target), f.dv, ideal);
@@ -304,7 +272,7 @@ TEST(ZemZevModified, ClosedLoopTransfersEndOnTheWaypoints) {
     EXPECT_NEAR(f.dv, g * kT, g * tp + g * kT * th * th / 3.0) << name;
     EXPECT_NEAR(g * kT, ideal, 1e-4) << name;
     // It keeps guiding after the leg: the reference stays on the waypoint.
-    const Flight h = fly(leg.start, kT + 20.0 * tp, law);
+    const Flight h = fly_cw(leg.start, kT + 20.0 * tp, law);
     EXPECT_LT(pos_err(h.end, target), 1e-6) << name;
     EXPECT_LT(vel_err(h.end, target), 1e-8) << name;
   }
@@ -319,7 +287,7 @@ TEST(ZemZevModified, OffNominalStartIsPulledOntoTheReference) {
   Vec6 start = kS1;
   start.head<3>() += Vec3(20.0, 0.0, -15.0);
   start.tail<3>() += Vec3(0.02, 0.0, 0.01);
-  const Flight f = fly(
+  const Flight f = fly_cw(
       start, kT, [&](const Vec6& x, double t) { return modified_zem_zev_accel(x, leg, kW, t, p); });
   const double g = leg.gamma.norm(), tp = p.prediction_horizon_s;
   std::printf("modified ZEM/ZEV off-nominal S1-S2: %.3e m, %.3e m/s, dV %.5f m/s\n",
@@ -348,7 +316,7 @@ TEST(ZemZevModified, SaturationLimitsEachAxisInClosedLoop) {
   ASSERT_LT(std::abs(free.z()), p.max_accel_mps2);
   EXPECT_EQ(a.x(), std::copysign(p.max_accel_mps2, free.x()));
   EXPECT_EQ(a.z(), free.z());
-  const Flight f = fly(
+  const Flight f = fly_cw(
       start, kT, [&](const Vec6& x, double t) { return modified_zem_zev_accel(x, leg, kW, t, p); });
   std::printf(
       "modified ZEM/ZEV S2-S3 from 100 m off, saturated at %.3g m/s^2: %.3e m, %.3e m/s, "

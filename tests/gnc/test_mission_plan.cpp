@@ -10,19 +10,16 @@
 #include "gnc/guidance.h"
 #include "gnc/guidance_relative_lambert.h"
 #include "gnc/guidance_zemzev.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kMu = 3.986004418e14;
-const double kW = std::sqrt(kMu / std::pow(6871.0e3, 3));
+using test::kMu;
+const double kW = test::kW_exact;  // sqrt(kMu / 6871 km^3)
 const double kT = 2.0 * kPi / kW;
 
-Vec6 state(const Vec3& r, const Vec3& v) {
-  Vec6 x;
-  x << r, v;
-  return x;
-}
+using test::state;
 
 PlanPhase transfer(Maneuver m, const Vec3& to, double orbits) {
   PlanPhase p;

@@ -18,11 +18,12 @@
 #include "gnc/kalman.h"
 #include "gnc/nav_attitude.h"
 #include "gnc/nav_relative.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-const double kW = std::sqrt(3.986004418e14 / std::pow(6871.0e3, 3));  // 1.1085e-3 rad/s
+const double kW = test::kW_exact;  // sqrt(kMu / 6871 km^3)
 
 Vec3 normal3(Rng& rng) {
   return Vec3(rng.normal(), rng.normal(), rng.normal());
@@ -31,11 +32,7 @@ Quat random_rotation(Rng& rng, double scale) {
   return quat_from_rotation_vector(scale * normal3(rng));
 }
 
-Vec6 state(const Vec3& r, const Vec3& v) {
-  Vec6 x;
-  x << r, v;
-  return x;
-}
+using test::state;
 
 TEST(RelativeMeasurement, RangeAzimuthElevationConvention) {
   // Sensor and body aligned with the Hill axes (x V-bar, y H-bar, z R-bar to

@@ -12,18 +12,11 @@
 #include "common/error.h"
 #include "common/rng.h"
 #include "link/frames.h"
+#include "support/test_support.h"
 
 namespace rvd::link::test {
 
-template <class F>
-void expect_error(F&& f, const std::string& message) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected: " << message;
-  } catch (const RuntimeError& e) {
-    EXPECT_EQ(std::string(e.what()), message);
-  }
-}
+using ::rvd::test::expect_error;
 
 inline std::uint64_t bits(double v) {
   return std::bit_cast<std::uint64_t>(v);

@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "link/ccsds.h"
+#include "support/test_support.h"
 
 namespace rvd::link {
 namespace {
@@ -14,15 +15,7 @@ namespace {
 using Bytes = std::vector<std::uint8_t>;
 
 // Runs f, expecting a RuntimeError with exactly this message.
-template <class F>
-void expect_error(F&& f, const std::string& message) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected: " << message;
-  } catch (const RuntimeError& e) {
-    EXPECT_EQ(std::string(e.what()), message);
-  }
-}
+using ::rvd::test::expect_error;
 
 Packet sample_packet() {
   Packet p;

@@ -7,21 +7,14 @@
 #include "common/rng.h"
 #include "link/crc16.h"
 #include "link/packet_stream.h"
+#include "support/test_support.h"
 
 namespace rvd::link {
 namespace {
 
 using Bytes = std::vector<std::uint8_t>;
 
-template <class F>
-void expect_error(F&& f, const std::string& message) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected: " << message;
-  } catch (const RuntimeError& e) {
-    EXPECT_EQ(std::string(e.what()), message);
-  }
-}
+using ::rvd::test::expect_error;
 
 PacketStreamConfig config() {
   PacketStreamConfig c;

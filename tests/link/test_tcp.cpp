@@ -9,6 +9,7 @@
 #include "link/messages.h"
 #include "link/tcp.h"
 #include "link_test_util.h"
+#include "support/test_support.h"
 
 namespace rvd::link {
 namespace {
@@ -21,15 +22,7 @@ using namespace std::chrono_literals;
 constexpr Millis kLong{5000};
 constexpr Millis kShort{200};
 
-template <class F>
-void expect_error(F&& f, const std::string& message) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected: " << message;
-  } catch (const RuntimeError& e) {
-    EXPECT_EQ(std::string(e.what()), message);
-  }
-}
+using ::rvd::test::expect_error;
 
 // A port nobody listens on (right after this returns; good enough on loopback).
 std::uint16_t free_port() {

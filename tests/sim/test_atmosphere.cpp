@@ -9,15 +9,12 @@
 
 #include "common/error.h"
 #include "sim/atmosphere.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", x);
-  return buf;
-}
+using test::sci;
 
 struct Row {
   double h_km;

@@ -10,15 +10,12 @@
 #include "common/error.h"
 #include "common/rotation.h"
 #include "sim/drag.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", x);
-  return buf;
-}
+using test::sci;
 
 TEST(DragTest, OpposesTheVelocityRelativeToTheAir) {
   const Atmosphere atm(AtmosphereParams{DensityModel::kConstant, 1e-11});

@@ -12,15 +12,12 @@
 #include "common/rotation.h"
 #include "sim/gravity.h"
 #include "sim/integrator.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", x);
-  return buf;
-}
+using test::sci;
 
 // Geopotential J2 term with a = +grad U (Vallado §8.6.1), written with the
 // geocentric latitude about the pole k: sin(lat) = (r . k) / r.

@@ -29,13 +29,14 @@
 #include "common/rotation.h"
 #include "sim/gravity_gradient.h"
 #include "sim/orbit.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-constexpr double kMu = 3.986004418e14;  // m^3/s^2
-constexpr double kR = 6871.0e3;         // reference orbit radius [m]
+using test::kMu;
+constexpr double kR = 6871.0e3;  // reference orbit radius [m]
 
 // A triaxial inertia like the chaser's (config/nominal.yaml), rotated by a
 // fixed attitude so that J is full and its principal axes are not the body
@@ -54,11 +55,7 @@ Inertia rotated_inertia() {
   return in;
 }
 
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+using test::sci;
 
 TEST(GravityGradientTest, ZeroWithAPrincipalAxisOnTheLocalVertical) {
   // Diagonal J with r along a body axis: the cross product of parallel

@@ -13,17 +13,14 @@
 #include "common/rotation.h"
 #include "sim/integrator.h"
 #include "sim/orbit_dynamics.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
-constexpr double kMu = 3.986004418e14;
+using test::kMu;
 
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", x);
-  return buf;
-}
+using test::sci;
 
 Vec6 circular_state(double radius, double inc, double raan, double u) {
   const Mat3 dcm_NO = dcm_orbital_plane_from_inertial(inc, raan).transpose();

@@ -31,20 +31,17 @@
 #include "common/rotation.h"
 #include "sim/orbit.h"
 #include "sim/solar.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-constexpr double kMu = 3.986004418e14;
+using test::kMu;
 constexpr double kR = 6871.0e3;
 constexpr double kArcsec = kDegToRad / 3600.0;
 
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+using test::sci;
 
 Mat3 to_mat(const double m[3][3]) {
   Mat3 out;

@@ -13,17 +13,14 @@
 
 #include "common/rotation.h"
 #include "sim/target_attitude.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+using test::sci;
 
 // A three-axis case with large, distinct amplitudes and frequencies so that
 // the couplings of the sequence matter (up to 23 deg).
