@@ -106,8 +106,6 @@ struct NavigationFilterParams {
 
   Epoch epoch;  // the on-board clock's zero (for GPS time and the Earth's rotation)
   Vec3 com_BG_m = Vec3::Zero();  // centre of mass the lever arms are taken from
-  double thrust_N = 1.0;
-  std::array<Vec3, kThrusterCount> thruster_direction_B{};
 
   GpsSensorModel gps;
   ImuSensorModel imu;

@@ -120,8 +120,6 @@ NavigationParams read_navigation(const ConfigNode& gnc, const Scenario& s, bool 
 
   f.epoch = epoch_from_utc(s.world.epoch_utc);
   f.com_BG_m = s.gnc.vehicle.com_BG_m;
-  f.thrust_N = s.gnc.vehicle.thrusters.thrust_N;
-  f.thruster_direction_B = s.gnc.vehicle.thrusters.direction_B;
   f.gps.position_sigma_m = std::max(sensors.gps.position_sigma_m, 0.01);
   f.gps.velocity_sigma_mps = std::max(sensors.gps.velocity_sigma_mps, 1e-4);
   f.imu.delay_s = static_cast<double>(sensors.imu.timing.delay_ticks) * s.world.step_s;
