@@ -5,7 +5,7 @@
 // integrated together by RK4 at the base step with the actuator inputs held
 // over the step.
 //
-// Step order (DESIGN.md): sense() at t_k -> flight software -> actuate() ->
+// Step order (docs/models.md): sense() at t_k -> flight software -> actuate() ->
 // step() to t_k+1. The flight software only ever sees the SensorFrame.
 #pragma once
 

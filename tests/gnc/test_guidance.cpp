@@ -176,7 +176,7 @@ TEST(ContinuousLambert, NoTimeLeftMeansNoThrust) {
 TEST(StraightLine, HoldsVbarWithTheFeedforwardOfForcedMotion) {
   // On the V-bar at the cruise speed, the law must command exactly the
   // R-bar acceleration 2 w v that forced straight-line motion needs, and
-  // nothing else (thesis §3.1.1, mission-numbers: cost 2 w L).
+  // nothing else (thesis §3.1.1; the cost is 2 w L).
   StraightLineParams p;
   const Vec3 dock(-3.5, 0, 0);
   const Vec6 x = state(Vec3(-400, 0, 0), Vec3(p.cruise_speed_mps, 0, 0));

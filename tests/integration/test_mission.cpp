@@ -54,7 +54,7 @@ std::vector<std::string> thesis_case(std::vector<std::string> more = {}) {
 }
 
 // Ideal delta-V of the reference plan from the thesis' own formulas
-// (mission-numbers: 4.357 m/s) is 19.83 kg at Isp 67 s from 3000 kg.
+// (4.357 m/s) is 19.83 kg at Isp 67 s from 3000 kg.
 constexpr double kPlanPropellantKg = 19.83;
 
 const PhaseRecord* find_phase(const RunResult& r, const std::string& name) {

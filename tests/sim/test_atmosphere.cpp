@@ -19,10 +19,10 @@ using test::sci;
 struct Row {
   double h_km;
   double us76;    // U.S. Standard Atmosphere 1976, Table I [kg/m^3]
-  double thesis;  // thesis Eq. 3.43-3.44 as printed in mission-numbers.md
+  double thesis;  // thesis Eq. 3.43-3.44, 4 printed digits
 };
 
-// reference/mission-numbers.md, "Atmosphere: thesis polynomial vs US76".
+// Atmosphere: the thesis polynomial against US76, every 100 km.
 constexpr Row kMissionTable[] = {
     {100, 5.604e-7, 4.918e-7},    {200, 2.541e-10, 3.062e-10}, {300, 1.916e-11, 1.363e-11},
     {400, 2.803e-12, 2.680e-12},  {500, 5.215e-13, 6.278e-13}, {600, 1.137e-13, 1.307e-13},

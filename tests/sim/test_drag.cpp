@@ -56,7 +56,7 @@ TEST(DragTest, UnitAreaDragAgainstTheUs76Table) {
   // The issue: "drag force on a unit area at several altitudes against the
   // US76 table". F = 1/2 rho v^2 Cd A with A = 1 m^2, Cd = 2.2, m = 1 kg,
   // v_rel = 7.5 km/s, over the equator (geodetic altitude = r - a) in a still
-  // atmosphere; rho from the table of reference/mission-numbers.md. The
+  // atmosphere; rho from the US76 column of test_atmosphere.cpp. The
   // atmosphere's own 1 % requirement is the tolerance.
   struct Row {
     double h_km, rho;

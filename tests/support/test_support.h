@@ -28,11 +28,11 @@ void expect_error(F&& f, const std::string& message) {
   }
 }
 
-// --- Orbit constants of the nominal mission (docs/mission-numbers.md) ----------
+// --- Orbit constants of the nominal mission (500 km circular) ------------------
 
 inline constexpr double kMu = 3.986004418e14;  // Earth's gravitational parameter [m^3/s^2]
 inline constexpr double kRadius_m = 6871.0e3;  // target orbit radius (500 km altitude)
-// Orbit rate of the target, as rounded in mission-numbers.md [rad/s].
+// Orbit rate of the target, rounded to 8 digits [rad/s].
 inline constexpr double kW = 1.1085083e-3;
 // The same rate computed from kMu and kRadius_m (differs from kW past the 8th digit).
 inline const double kW_exact = std::sqrt(kMu / std::pow(kRadius_m, 3));
