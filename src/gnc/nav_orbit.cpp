@@ -65,21 +65,10 @@ double orbit_rate(const Vec3& r_N, const Vec3& v_N) {
   return r_N.cross(v_N).norm() / r_N.squaredNorm();
 }
 
-Mat3 hill_dcm_from_state(const Vec3& r_N, const Vec3& v_N) {
-  const Vec3 z = -r_N.normalized();
-  const Vec3 y = -r_N.cross(v_N).normalized();
-  const Vec3 x = y.cross(z);
-  Mat3 dcm_HN;
-  dcm_HN.row(0) = x.transpose();
-  dcm_HN.row(1) = y.transpose();
-  dcm_HN.row(2) = z.transpose();
-  return dcm_HN;
-}
-
 TargetHill target_hill_from_chaser(const Vec3& r_C, const Vec3& v_C, const Vec3& r_CT_H,
                                    const Vec3& v_CT_H) {
   TargetHill t;
-  t.dcm_HN = hill_dcm_from_state(r_C, v_C);
+  t.dcm_HN = dcm_hill_from_inertial(r_C, v_C);
   t.orbit_rate_rad_s = orbit_rate(r_C, v_C);
   // Each pass shrinks the frame error by ~|r_CT| / r (4e-3 at 30 km): four
   // passes leave ~1e-10 rad.
@@ -88,7 +77,7 @@ TargetHill target_hill_from_chaser(const Vec3& r_C, const Vec3& v_C, const Vec3&
     const Vec3 omega_HN_H(0.0, -t.orbit_rate_rad_s, 0.0);
     t.r_TN_N = r_C - dcm_NH * r_CT_H;
     t.v_TN_N = v_C - dcm_NH * (v_CT_H + omega_HN_H.cross(r_CT_H));
-    t.dcm_HN = hill_dcm_from_state(t.r_TN_N, t.v_TN_N);
+    t.dcm_HN = dcm_hill_from_inertial(t.r_TN_N, t.v_TN_N);
     t.orbit_rate_rad_s = orbit_rate(t.r_TN_N, t.v_TN_N);
   }
   return t;

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 
+#include "common/frames.h"
 #include "common/types.h"
 #include "gnc/kalman.h"
 
@@ -41,11 +42,6 @@ Mat3 gravity_jacobian(const Vec3& r_N, const EarthGravity& g);
 // about the orbit normal (exact for any orbit; the w of the CW model when
 // evaluated on the target).
 double orbit_rate(const Vec3& r_N, const Vec3& v_N);
-
-// Hill/LVLH frame of a position/velocity pair: z_H = -r/|r| (R-bar, to
-// Earth), y_H = -(r x v)/|r x v| (H-bar), x_H = y_H x z_H (V-bar). Returns
-// dcm_HN (v_H = dcm_HN v_N).
-Mat3 hill_dcm_from_state(const Vec3& r_N, const Vec3& v_N);
 
 // The target's Hill frame from the chaser's inertial state and the relative
 // state of the chaser in the target's Hill frame (r_CT_H, v_CT_H as the
@@ -122,7 +118,7 @@ class OrbitEkf {
   Vec3 v_N() const { return x_.tail<3>(); }
   const Mat6& covariance() const { return P_; }
   double orbit_rate_rad_s() const { return orbit_rate(r_N(), v_N()); }
-  Mat3 dcm_HN() const { return hill_dcm_from_state(r_N(), v_N()); }  // the chaser's own LVLH
+  Mat3 dcm_HN() const { return dcm_hill_from_inertial(r_N(), v_N()); }  // the chaser's own LVLH
 
   std::uint64_t updates_applied() const { return n_applied_; }
   std::uint64_t outliers_rejected() const { return n_outliers_; }

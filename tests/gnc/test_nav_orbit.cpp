@@ -214,7 +214,7 @@ TEST(OrbitGravity, StateTransitionMatchesFiniteDifferences) {
 TEST(OrbitEkf, HillFrameAndOrbitRate) {
   const double a = 6871.0e3, w = std::sqrt(kEarth.mu_m3_s2 / (a * a * a));
   const Vec6 xT = circular_state(a, 51.6 * kDegToRad, 0.4, 1.2);
-  const Mat3 dcm_HN = hill_dcm_from_state(xT.head<3>(), xT.tail<3>());
+  const Mat3 dcm_HN = dcm_hill_from_inertial(xT.head<3>(), xT.tail<3>());
   EXPECT_LT((dcm_HN * dcm_HN.transpose() - Mat3::Identity()).norm(), 1e-15);
   EXPECT_NEAR(dcm_HN.determinant(), 1.0, 1e-15);
   EXPECT_LT((dcm_HN * xT.head<3>() - Vec3(0, 0, -a)).norm(), 1e-8);     // R-bar to Earth
@@ -233,7 +233,7 @@ TEST(OrbitEkf, HillFrameAndOrbitRate) {
   EXPECT_NEAR(th.orbit_rate_rad_s, w, 1e-12 * w);
   EXPECT_LT((th.r_TN_N - xT.head<3>()).norm(), 1e-6);
   // The chaser's own LVLH is off by ~|r_CT| / r: why the helper exists.
-  const double own = rotation_angle(Quat(hill_dcm_from_state(r_C, v_C) * dcm_NH));
+  const double own = rotation_angle(Quat(dcm_hill_from_inertial(r_C, v_C) * dcm_NH));
   EXPECT_GT(own, 3e-3);
   std::printf("chaser LVLH vs target Hill: %.3f deg\n", own * kRadToDeg);
 }
