@@ -4,15 +4,6 @@
 #include "common/rotation.h"
 
 namespace rvd {
-namespace {
-
-// Between full ERFA evaluations the Earth is spun at constant rate about the
-// pole of the last one; the neglected precession-nutation drifts 3.8e-7 rad
-// per day (docs/environment.md), 2.6e-10 rad over 60 s: 2 mm at LEO radius.
-constexpr double kEarthRotationRefresh_s = 60.0;
-
-}  // namespace
-
 SensorSuiteParams suggested_sensor_suite(double base_step_s) {
   SensorSuiteParams p;
   p.gps = suggested_gps_params(base_step_s);
@@ -72,14 +63,7 @@ void SensorSuite::sample(const SensorTruthInputs& t, SensorFrame& frame) {
     GpsTruth g;
     g.r_N_m = t.rv_CN_N.head<3>();
     g.v_N_mps = t.rv_CN_N.tail<3>();
-    if (!have_earth_ || t.time_s - earth_ref_time_s_ >= kEarthRotationRefresh_s ||
-        t.time_s < earth_ref_time_s_) {
-      earth_ref_dcm_EN_ = dcm_ecef_from_eci(epoch_, t.time_s);
-      earth_ref_time_s_ = t.time_s;
-      have_earth_ = true;
-    }
-    g.dcm_EN =
-        dcm_axis_z(kEarthRotationRate_rad_s * (t.time_s - earth_ref_time_s_)) * earth_ref_dcm_EN_;
+    g.dcm_EN = earth_.dcm_EN(epoch_, t.time_s);
     g.omega_EN_N_rad_s = kEarthRotationRate_rad_s * g.dcm_EN.row(2).transpose();
     g.time = gps_time(epoch_, t.time_s);
     gps_.push(k, gps_measure(params_.gps, g, gps_.bias_step_active(k), gps_rng_));

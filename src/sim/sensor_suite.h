@@ -4,6 +4,7 @@
 // truth and written into the SensorFrame.
 #pragma once
 
+#include "common/frames.h"
 #include "common/rng.h"
 #include "common/time.h"
 #include "link/frames.h"
@@ -75,11 +76,11 @@ class SensorSuite {
   SensorScheduler<RangeBearingMessage> radio_finder_;
   SensorScheduler<RangeBearingMessage> lidar_;
   SensorScheduler<CameraMessage> camera_;
-  // ECI -> ECEF: the full ERFA rotation (~20 us) refreshed every
-  // kEarthRotationRefresh_s, spun at the Earth's rate in between.
-  bool have_earth_ = false;
-  double earth_ref_time_s_ = 0.0;
-  Mat3 earth_ref_dcm_EN_ = Mat3::Identity();
+  // ECI -> ECEF: the full ERFA rotation (~20 us) refreshed every 60 s, spun
+  // at the Earth's rate about the pole of the last one in between; the
+  // neglected precession-nutation drifts 3.8e-7 rad per day
+  // (docs/environment.md), 2.6e-10 rad over 60 s: 2 mm at LEO radius.
+  CachedEarthRotation earth_{60.0};
 };
 
 }  // namespace rvd
