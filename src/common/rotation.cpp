@@ -1,5 +1,6 @@
 #include "common/rotation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rvd {
@@ -42,6 +43,16 @@ Mat3 dcm_axis_z(double a) {
   Mat3 m;
   m << c, s, 0, -s, c, 0, 0, 0, 1;
   return m;
+}
+
+Vec3 euler321_from_dcm(const Mat3& D) {
+  // Eq. 3.105 with the thesis' 1-based indices.
+  return Vec3(std::atan2(D(1, 2), D(2, 2)), std::asin(std::clamp(-D(0, 2), -1.0, 1.0)),
+              std::atan2(D(0, 1), D(0, 0)));
+}
+
+Mat3 dcm_from_euler321(double roll_rad, double pitch_rad, double yaw_rad) {
+  return dcm_axis_x(roll_rad) * dcm_axis_y(pitch_rad) * dcm_axis_z(yaw_rad);
 }
 
 Quat quat_from_rotation_vector(const Vec3& phi) {

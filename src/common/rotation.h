@@ -41,6 +41,12 @@ Mat3 dcm_axis_x(double angle_rad);
 Mat3 dcm_axis_y(double angle_rad);
 Mat3 dcm_axis_z(double angle_rad);
 
+// 3-2-1 angles (roll, pitch, yaw) of frame A relative to frame B:
+// dcm_AB = dcm_axis_x(roll) dcm_axis_y(pitch) dcm_axis_z(yaw) (thesis Eq. 3.105
+// form); pitch in [-pi/2, pi/2].
+Vec3 euler321_from_dcm(const Mat3& dcm_AB);
+Mat3 dcm_from_euler321(double roll_rad, double pitch_rad, double yaw_rad);
+
 inline Mat3 skew(const Vec3& v) {
   Mat3 m;
   m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;

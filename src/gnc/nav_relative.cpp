@@ -278,7 +278,7 @@ RelativeAttitude camera_relative_attitude(bool valid, double time_s, const Quat&
 RelativeAttitude camera_relative_attitude_321(bool valid, double time_s, double roll, double pitch,
                                               double yaw, const Quat& q_SB) {
   if (!std::isfinite(roll) || !std::isfinite(pitch) || !std::isfinite(yaw)) valid = false;
-  const Mat3 dcm_ST = dcm_axis_x(roll) * dcm_axis_y(pitch) * dcm_axis_z(yaw);
+  const Mat3 dcm_ST = dcm_from_euler321(roll, pitch, yaw);
   return camera_relative_attitude(valid, time_s, Quat(dcm_ST), q_SB);
 }
 

@@ -27,11 +27,7 @@ namespace {
 // Attitude of the body relative to the Hill frame as a 3-2-1 rotation
 // (roll, pitch, yaw) in degrees, for plots and logs.
 Vec3 euler321_deg(const Quat& q_HB) {
-  const Mat3 dcm_BH = q_HB.toRotationMatrix().transpose();
-  const double roll = std::atan2(dcm_BH(1, 2), dcm_BH(2, 2));
-  const double pitch = -std::asin(std::clamp(dcm_BH(0, 2), -1.0, 1.0));
-  const double yaw = std::atan2(dcm_BH(0, 1), dcm_BH(0, 0));
-  return Vec3(roll, pitch, yaw) * kRadToDeg;
+  return euler321_from_dcm(q_HB.toRotationMatrix().transpose()) * kRadToDeg;
 }
 
 std::vector<std::string> envelope_violations(const PortRelative& c, const DockingEnvelope& e) {

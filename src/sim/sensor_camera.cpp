@@ -106,16 +106,6 @@ CameraState camera_init(const CameraParams& p, Rng& rng) {
   return s;
 }
 
-AttitudeAngles euler321_from_dcm(const Mat3& D) {
-  // Eq. 3.105 with the thesis' 1-based indices.
-  return {std::atan2(D(1, 2), D(2, 2)), std::asin(std::clamp(-D(0, 2), -1.0, 1.0)),
-          std::atan2(D(0, 1), D(0, 0))};
-}
-
-Mat3 dcm_from_euler321(const AttitudeAngles& a) {
-  return dcm_axis_x(a.roll_rad) * dcm_axis_y(a.pitch_rad) * dcm_axis_z(a.yaw_rad);
-}
-
 RangeBearingValues camera_position_noise_sigma(const CameraParams& p, double R) {
   const auto& a = p.position_noise_sigma_at_min_range;
   const auto& b = p.position_noise_sigma_at_max_range;
@@ -161,7 +151,8 @@ CameraMessage camera_measure(const CameraParams& p, const CameraState& s, const 
 
   // Eq. 3.104 and 3.105 (ERRATA: from the target's attitude in the camera frame).
   const Mat3 dcm_CT = dcm_from_quat(p.q_CB) * dcm_from_quat(truth.q_BT);
-  const AttitudeAngles a = euler321_from_dcm(dcm_CT);
+  const Vec3 e = euler321_from_dcm(dcm_CT);  // common/rotation.h
+  const AttitudeAngles a{e.x(), e.y(), e.z()};
   // Eq. 3.106-3.108.
   const AttitudeAngles ab = camera_attitude_bias_sigma(p, t.range_m);
   const AttitudeAngles aw = camera_attitude_noise_sigma(p, t.range_m);

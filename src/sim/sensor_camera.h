@@ -80,11 +80,6 @@ void validate(const CameraParams& p);
 // Draws the bias directions (6 normals).
 CameraState camera_init(const CameraParams& p, Rng& rng);
 
-// 3-2-1 angles of frame A relative to frame B from dcm_AB (Eq. 3.105 form):
-// dcm_AB = R_x(roll) R_y(pitch) R_z(yaw).
-AttitudeAngles euler321_from_dcm(const Mat3& dcm_AB);
-Mat3 dcm_from_euler321(const AttitudeAngles& a);
-
 RangeBearingValues camera_position_noise_sigma(const CameraParams& p, double range_m);
 AttitudeAngles camera_attitude_noise_sigma(const CameraParams& p, double range_m);
 

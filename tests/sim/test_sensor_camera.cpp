@@ -69,7 +69,8 @@ TEST(CameraTest, EulerAnglesRecoveredFromTheRelativeAttitude) {
   const CameraParams p = ideal();
   for (const AttitudeAngles& a : {AttitudeAngles{0.1, -0.2, 0.3}, AttitudeAngles{-1.0, 0.7, 2.9},
                                   AttitudeAngles{3.0, -1.2, -3.0}, AttitudeAngles{0, 0, 0}}) {
-    const CameraMessage m = measure(p, Vec3(10, 0, 0), quat_from_dcm(dcm_from_euler321(a)));
+    const CameraMessage m = measure(
+        p, Vec3(10, 0, 0), quat_from_dcm(dcm_from_euler321(a.roll_rad, a.pitch_rad, a.yaw_rad)));
     ASSERT_EQ(m.status, SensorStatus::kCamAcq);
     EXPECT_NEAR(m.roll_rad, a.roll_rad, 1e-14);
     EXPECT_NEAR(m.pitch_rad, a.pitch_rad, 1e-14);
@@ -160,7 +161,7 @@ struct AngleSpread {
 };
 
 AngleSpread spread(const CameraParams& p, double R, int n, Rng& rng) {
-  const Quat q_BT = quat_from_dcm(dcm_from_euler321({0.02, -0.03, 0.01}));
+  const Quat q_BT = quat_from_dcm(dcm_from_euler321(0.02, -0.03, 0.01));
   std::vector<double> e[5];
   for (int k = 0; k < n; ++k) {
     const CameraMessage m = camera_measure(p, {}, {Vec3(R, 0, 0), Vec3::Zero(), q_BT}, false, rng);
