@@ -13,6 +13,7 @@
 
 #include "common/error.h"
 #include "common/line_file.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
@@ -27,12 +28,7 @@ fs::path fresh_dir() {
   return dir;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 TEST(LineFile, WritesWholeLinesOnly) {
   const fs::path dir = fresh_dir();

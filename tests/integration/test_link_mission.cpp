@@ -22,6 +22,7 @@
 #include "mission/link_run.h"
 #include "mission/run.h"
 #include "mission/scenario.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
@@ -38,12 +39,7 @@ const LinkOptions kShortLink{Millis(300), Millis(3000)};
 // a time-out.
 const LinkOptions kFaultLink{Millis(2000), Millis(3000)};
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 std::filesystem::path fresh_dir(const std::string& name) {
   // One folder per test: ctest runs the tests of this file side by side.
@@ -63,21 +59,7 @@ std::string summary_without_wall_time(const std::filesystem::path& dir) {
   return out;
 }
 
-// A CSV on disk is complete: it ends with a newline and every row has the
-// header's number of fields.
-void expect_complete_csv(const std::filesystem::path& p) {
-  SCOPED_TRACE(p.string());
-  const std::string text = slurp(p);
-  ASSERT_FALSE(text.empty());
-  EXPECT_EQ(text.back(), '\n');
-  std::istringstream in(text);
-  std::string header, line;
-  std::getline(in, header);
-  const auto fields = std::count(header.begin(), header.end(), ',');
-  while (std::getline(in, line)) {
-    ASSERT_EQ(std::count(line.begin(), line.end(), ','), fields) << line;
-  }
-}
+using test::expect_complete_csv;
 
 // Nominal, short, starting just before S1 so that the run has phase
 // changes and flight-software events (the raise starts after min_drift_s).

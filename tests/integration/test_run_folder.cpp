@@ -15,6 +15,7 @@
 #include "mission/run.h"
 #include "mission/run_folder.h"
 #include "mission/scenario.h"
+#include "support/test_support.h"
 
 namespace rvd {
 namespace {
@@ -30,29 +31,14 @@ fs::path fresh_dir() {
   return dir;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 void touch(const fs::path& p) {
   fs::create_directories(p.parent_path());
   std::ofstream(p) << "old\n";
 }
 
-void expect_complete_csv(const fs::path& p) {
-  SCOPED_TRACE(p.string());
-  const std::string text = slurp(p);
-  ASSERT_FALSE(text.empty());
-  EXPECT_EQ(text.back(), '\n');
-  std::istringstream in(text);
-  std::string header, line;
-  std::getline(in, header);
-  const auto fields = std::count(header.begin(), header.end(), ',');
-  while (std::getline(in, line)) ASSERT_EQ(std::count(line.begin(), line.end(), ','), fields);
-}
+using test::expect_complete_csv;
 
 TEST(RunFolder, TheOutputsAreKnownByName) {
   for (const char* name : {"truth.csv", "sensors.csv", "gnc.csv", "nav.csv", "events.log",

@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "common/cw.h"
@@ -94,6 +97,30 @@ CwFlight fly_cw(const Vec6& start, double duration, Law law, double w = kW, doub
   }
   f.end = x;
   return f;
+}
+
+// A whole file as bytes ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A CSV on disk is complete: it ends with a newline and every row has the
+// header's number of fields.
+inline void expect_complete_csv(const std::filesystem::path& p) {
+  SCOPED_TRACE(p.string());
+  const std::string text = slurp(p);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  std::istringstream in(text);
+  std::string header, line;
+  std::getline(in, header);
+  const auto fields = std::count(header.begin(), header.end(), ',');
+  while (std::getline(in, line)) {
+    ASSERT_EQ(std::count(line.begin(), line.end(), ','), fields) << line;
+  }
 }
 
 }  // namespace rvd::test
