@@ -12,33 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "../shared/link_timeouts.h"
 #include "common/error.h"
 #include "common/interrupt.h"
 #include "mission/gnc_endpoint.h"
 #include "mission/scenario.h"
 
 namespace {
-
-rvd::link::Millis millis_of(double seconds) {
-  return rvd::link::Millis(static_cast<rvd::link::Millis::rep>(std::ceil(seconds * 1000.0)));
-}
-
-// Link timeouts: more than 0 and at most 1e6 s, as for rvdsim (beyond it
-// the steady clock's deadline overflows).
-constexpr double kMaxTimeout_s = 1e6;
-
-CLI::Validator timeout_seconds() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v <= 0.0 ||
-            v > kMaxTimeout_s) {
-          return "must be a number of seconds, more than 0 and at most 1e6 (got " + text + ")";
-        }
-        return {};
-      },
-      "SECONDS in (0, 1e6]");
-}
 
 // The command line: nullopt to go on, or the exit code: 0 after --help, 2
 // with one line on stderr for a command-line error (as a configuration
@@ -89,10 +69,10 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   app.add_option("-o,--output", output_dir, "run folder for gnc.csv (default out/<scenario name>)");
   app.add_option("--timeout", timeout_s, "seconds to wait for the simulator once connected")
-      ->check(timeout_seconds());
+      ->check(rvd::cli::timeout_seconds());
   app.add_option("--connect-timeout", connect_timeout_s,
                  "seconds to keep trying to connect (the simulator may start later)")
-      ->check(timeout_seconds());
+      ->check(rvd::cli::timeout_seconds());
   if (const auto code = parse_command_line(app, argc, argv)) return *code;
   rvd::install_interrupt_handlers();
 
@@ -103,7 +83,7 @@ int main(int argc, char** argv) {
     o.output_dir = output_dir.empty()
                        ? "out/" + std::filesystem::path(scenario_file).stem().string()
                        : output_dir;
-    o.link = {millis_of(timeout_s), millis_of(connect_timeout_s)};
+    o.link = {rvd::cli::millis_of(timeout_s), rvd::cli::millis_of(connect_timeout_s)};
     const rvd::Ticks steps = rvd::run_flight_software_client(scenario, o);
     std::printf("rvdgnc: %lld steps answered; gnc.csv in %s\n", static_cast<long long>(steps),
                 o.output_dir.c_str());

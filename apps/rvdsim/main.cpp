@@ -23,6 +23,7 @@
 #include <system_error>
 #include <vector>
 
+#include "../shared/link_timeouts.h"
 #include "common/error.h"
 #include "common/interrupt.h"
 #include "link/tcp.h"
@@ -165,28 +166,6 @@ int with_exit_codes(Body&& body) {
   }
 }
 
-rvd::link::Millis millis_of(double seconds) {
-  return rvd::link::Millis(static_cast<rvd::link::Millis::rep>(std::ceil(seconds * 1000.0)));
-}
-
-// Link timeouts: more than 0 and at most 1e6 s (11.6 days, no wait is
-// longer); beyond that the steady clock's deadline (now + timeout, in
-// nanoseconds) overflows, a 1e10 s timeout expired at once.
-constexpr double kMaxTimeout_s = 1e6;
-
-CLI::Validator timeout_seconds() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v <= 0.0 ||
-            v > kMaxTimeout_s) {
-          return "must be a number of seconds, more than 0 and at most 1e6 (got " + text + ")";
-        }
-        return {};
-      },
-      "SECONDS in (0, 1e6]");
-}
-
 // The command line: nullopt to go on, or the exit code. --help prints the
 // usage and exits 0; a command-line error (no command, an unknown option, a
 // bad value) is exit 2 with one line on stderr that says where the usage
@@ -243,10 +222,10 @@ int main(int argc, char** argv) {
     cmd->add_flag("--lockstep", lockstep,
                   "over TCP: wait for every answer before the next step (no pipelining)");
     cmd->add_option("--timeout", timeout_s, "seconds to wait for the peer once connected")
-        ->check(timeout_seconds());
+        ->check(rvd::cli::timeout_seconds());
     cmd->add_option("--connect-timeout", connect_timeout_s,
                     "seconds to wait for the flight software to connect")
-        ->check(timeout_seconds());
+        ->check(rvd::cli::timeout_seconds());
   };
   link_options(run);
 
@@ -410,7 +389,8 @@ int main(int argc, char** argv) {
       output_dir = "out/" + std::filesystem::path(scenario_file).stem().string();
     }
     rvd::RunOptions options{output_dir, !lockstep};
-    const rvd::LinkOptions link{millis_of(timeout_s), millis_of(connect_timeout_s)};
+    const rvd::LinkOptions link{rvd::cli::millis_of(timeout_s),
+                                rvd::cli::millis_of(connect_timeout_s)};
     if (run->parsed()) {
       const rvd::RunResult result = link_mode == "tcp"
                                         ? rvd::run_mission_loopback(scenario, options, link)
