@@ -31,7 +31,7 @@ find_package(GeographicLib REQUIRED)
 # One static library per folder under src/. The dependency rule is the
 # architecture: gnc and sim depend on link and common, never on each other.
 function(rvdsim_library name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(rvd_${name} STATIC ${sources})
   target_include_directories(rvd_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 endfunction()

@@ -59,7 +59,7 @@ set(fuzz_sources
 # One clang++ call compiles every source, so there is no per-object depfile:
 # depend on every header those sources can include instead.
 file(GLOB fuzz_headers CONFIGURE_DEPENDS ${link_dir}/*.h ${PROJECT_SOURCE_DIR}/src/common/*.h
-     ${PROJECT_SOURCE_DIR}/src/gnc/*.h)
+     ${PROJECT_SOURCE_DIR}/src/gnc/*.h ${PROJECT_SOURCE_DIR}/src/gnc/*/*.h)
 
 set(fuzz_bin ${CMAKE_CURRENT_BINARY_DIR}/packet_stream_fuzzer)
 add_custom_command(

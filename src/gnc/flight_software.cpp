@@ -8,8 +8,8 @@
 #include "common/cw.h"
 #include "common/error.h"
 #include "common/rotation.h"
-#include "gnc/coast_prediction.h"
-#include "gnc/curvilinear.h"
+#include "gnc/guidance/coast_prediction.h"
+#include "gnc/guidance/curvilinear.h"
 
 namespace rvd {
 namespace {

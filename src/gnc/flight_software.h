@@ -8,17 +8,17 @@
 #include <vector>
 
 #include "common/types.h"
-#include "gnc/allocation.h"
-#include "gnc/attitude_control.h"
-#include "gnc/guidance.h"
-#include "gnc/guidance_approach.h"
-#include "gnc/guidance_classical.h"
-#include "gnc/guidance_lqr.h"
-#include "gnc/guidance_relative_lambert.h"
-#include "gnc/guidance_zemzev.h"
-#include "gnc/navigation.h"
-#include "gnc/pwm.h"
-#include "gnc/wheel_distribution.h"
+#include "gnc/control/allocation.h"
+#include "gnc/control/attitude_control.h"
+#include "gnc/control/pwm.h"
+#include "gnc/control/wheel_distribution.h"
+#include "gnc/guidance/approach.h"
+#include "gnc/guidance/classical.h"
+#include "gnc/guidance/guidance.h"
+#include "gnc/guidance/lqr.h"
+#include "gnc/guidance/relative_lambert.h"
+#include "gnc/guidance/zemzev.h"
+#include "gnc/nav/navigation.h"
 #include "link/frames.h"
 
 namespace rvd {
@@ -97,7 +97,7 @@ struct PlanPhase {
 // Tunings of the laws (shared by all the legs that use them).
 // How the continuous Lambert-type transfers predict the coast to the leg's
 // end: the CW model (the thesis), or both vehicles on their estimated orbits
-// (gnc/coast_prediction.h; needs the filter navigation's inertial states,
+// (gnc/guidance/coast_prediction.h; needs the filter navigation's inertial states,
 // CW otherwise).
 enum class CoastPrediction { kCw, kOrbit };
 

@@ -6,9 +6,9 @@
 
 #include "common/config.h"
 #include "gnc/flight_software.h"
-#include "gnc/navigation.h"
+#include "gnc/nav/navigation.h"
 #include "mission/scenario.h"
-#include "sim/sensor_suite.h"
+#include "sim/sensors/suite.h"
 
 namespace rvd::scenario_io {
 

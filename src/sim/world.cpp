@@ -6,8 +6,8 @@
 #include "common/cw.h"
 #include "common/error.h"
 #include "common/rotation.h"
-#include "sim/gravity_gradient.h"
-#include "sim/integrator.h"
+#include "sim/dynamics/integrator.h"
+#include "sim/environment/gravity_gradient.h"
 
 namespace rvd {
 namespace {

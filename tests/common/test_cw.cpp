@@ -24,7 +24,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "common/cw.h"
-#include "sim/integrator.h"
+#include "sim/dynamics/integrator.h"
 #include "support/test_support.h"
 
 namespace rvd {

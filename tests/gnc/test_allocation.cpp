@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "common/error.h"
-#include "gnc/allocation.h"
-#include "gnc/pwm.h"
+#include "gnc/control/allocation.h"
+#include "gnc/control/pwm.h"
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "common/error.h"
-#include "gnc/attitude_control.h"
-#include "gnc/riccati.h"
+#include "gnc/control/attitude_control.h"
+#include "gnc/control/riccati.h"
 
 namespace {
 

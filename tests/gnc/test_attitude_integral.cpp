@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "common/rotation.h"
-#include "gnc/attitude_control.h"
+#include "gnc/control/attitude_control.h"
 
 namespace rvd {
 namespace {

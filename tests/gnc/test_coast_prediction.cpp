@@ -1,4 +1,4 @@
-// Coast of the relative state on the estimated orbits (gnc/coast_prediction.h):
+// Coast of the relative state on the estimated orbits (gnc/guidance/coast_prediction.h):
 // against two Kepler orbits solved here on an eccentric target orbit, against
 // the CW model where CW holds, and its RK4 step with J2.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 
 #include "common/cw.h"
 #include "common/frames.h"
-#include "gnc/coast_prediction.h"
+#include "gnc/guidance/coast_prediction.h"
 
 namespace rvd {
 namespace {

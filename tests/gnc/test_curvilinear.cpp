@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "gnc/curvilinear.h"
+#include "gnc/guidance/curvilinear.h"
 #include "support/test_support.h"
 
 namespace rvd {

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "common/cw.h"
-#include "gnc/guidance.h"
+#include "gnc/guidance/guidance.h"
 #include "support/test_support.h"
 
 namespace rvd {

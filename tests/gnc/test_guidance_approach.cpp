@@ -1,4 +1,4 @@
-// The classical laws as final-approach laws (src/gnc/guidance_approach.h):
+// The classical laws as final-approach laws (src/gnc/guidance/approach.h):
 // ZEM/ZEV hops, APN with a closing-speed loop, the re-solved glideslope.
 // Closed loop on the CW plant from S3 to the docking point, sampled at the
 // guidance period (1 s, command held), saturated per axis at one thruster
@@ -11,9 +11,9 @@
 #include <functional>
 
 #include "common/cw.h"
-#include "gnc/guidance_approach.h"
-#include "gnc/guidance_relative_lambert.h"
-#include "gnc/guidance_zemzev.h"
+#include "gnc/guidance/approach.h"
+#include "gnc/guidance/relative_lambert.h"
+#include "gnc/guidance/zemzev.h"
 #include "support/test_support.h"
 
 namespace rvd {

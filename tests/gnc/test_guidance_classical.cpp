@@ -9,7 +9,7 @@
 
 #include "common/cw.h"
 #include "common/error.h"
-#include "gnc/guidance_classical.h"
+#include "gnc/guidance/classical.h"
 #include "support/test_support.h"
 
 namespace rvd {

@@ -12,8 +12,8 @@
 
 #include "common/cw.h"
 #include "common/error.h"
-#include "gnc/guidance_lqr.h"
-#include "gnc/riccati.h"
+#include "gnc/control/riccati.h"
+#include "gnc/guidance/lqr.h"
 #include "support/test_support.h"
 
 namespace rvd {

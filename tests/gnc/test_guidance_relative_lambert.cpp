@@ -12,7 +12,7 @@
 
 #include "common/cw.h"
 #include "common/error.h"
-#include "gnc/guidance_relative_lambert.h"
+#include "gnc/guidance/relative_lambert.h"
 #include "support/test_support.h"
 
 namespace rvd {

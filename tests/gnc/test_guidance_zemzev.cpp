@@ -10,7 +10,7 @@
 
 #include "common/cw.h"
 #include "common/error.h"
-#include "gnc/guidance_zemzev.h"
+#include "gnc/guidance/zemzev.h"
 #include "support/test_support.h"
 
 namespace rvd {

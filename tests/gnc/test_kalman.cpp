@@ -1,4 +1,4 @@
-// Generic Kalman steps (gnc/kalman.h) against references written here: the
+// Generic Kalman steps (gnc/nav/kalman.h) against references written here: the
 // closed-form steady-state gain of the alpha-beta tracker, the batch
 // weighted least-squares solution, closed forms of the discretised noise and
 // of the chi-square distribution.
@@ -12,7 +12,7 @@
 
 #include "common/rng.h"
 #include "common/types.h"
-#include "gnc/kalman.h"
+#include "gnc/nav/kalman.h"
 
 namespace rvd {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "gnc/measurement_gate.h"
+#include "gnc/nav/measurement_gate.h"
 
 namespace rvd {
 namespace {

@@ -7,9 +7,9 @@
 
 #include "common/cw.h"
 #include "gnc/flight_software.h"
-#include "gnc/guidance.h"
-#include "gnc/guidance_relative_lambert.h"
-#include "gnc/guidance_zemzev.h"
+#include "gnc/guidance/guidance.h"
+#include "gnc/guidance/relative_lambert.h"
+#include "gnc/guidance/zemzev.h"
 #include "support/test_support.h"
 
 namespace rvd {

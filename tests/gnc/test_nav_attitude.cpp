@@ -1,4 +1,4 @@
-// Attitude MEKF (gnc/nav_attitude.h): kinematics, error-state transition,
+// Attitude MEKF (gnc/nav/attitude.h): kinematics, error-state transition,
 // coasting covariance, convergence, quaternion sign, outlier gate, and NEES /
 // NIS consistency over seeded Monte Carlo runs against a truth simulated here
 // (rigid body at constant rate, gyro with angle and rate random walk, star
@@ -13,8 +13,8 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "gnc/kalman.h"
-#include "gnc/nav_attitude.h"
+#include "gnc/nav/attitude.h"
+#include "gnc/nav/kalman.h"
 
 namespace rvd {
 namespace {

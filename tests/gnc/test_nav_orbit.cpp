@@ -1,4 +1,4 @@
-// Absolute orbit EKF (gnc/nav_orbit.h): J2 gravity against its potential and
+// Absolute orbit EKF (gnc/nav/orbit.h): J2 gravity against its potential and
 // the secular nodal regression, Kepler, the STM, Hill-frame outputs, the
 // delayed GPS update against update-then-repropagate, convergence, gating,
 // and NEES / NIS over seeded Monte Carlo runs against a truth simulated here
@@ -12,8 +12,8 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "gnc/kalman.h"
-#include "gnc/nav_orbit.h"
+#include "gnc/nav/kalman.h"
+#include "gnc/nav/orbit.h"
 
 namespace rvd {
 namespace {

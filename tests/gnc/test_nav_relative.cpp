@@ -1,4 +1,4 @@
-// Relative EKF (gnc/nav_relative.h): the range/azimuth/elevation convention,
+// Relative EKF (gnc/nav/relative.h): the range/azimuth/elevation convention,
 // the measurement Jacobians against finite differences, propagation and
 // process noise against integration, sequential fusion against the batch
 // solution, convergence, outlier gating, and NEES / NIS over seeded Monte
@@ -15,9 +15,9 @@
 #include "common/cw.h"
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "gnc/kalman.h"
-#include "gnc/nav_attitude.h"
-#include "gnc/nav_relative.h"
+#include "gnc/nav/attitude.h"
+#include "gnc/nav/kalman.h"
+#include "gnc/nav/relative.h"
 #include "support/test_support.h"
 
 namespace rvd {
@@ -419,7 +419,7 @@ TEST(RelativeEkf, InitialisesFromOneMeasurementAndPassesTheCameraAttitudeThrough
   EXPECT_LT((a.q_BT * v_T - q_SB.conjugate() * (q_ST * v_T)).norm(), 1e-14);
   EXPECT_EQ(a.time_s, 12.5);
   EXPECT_FALSE(camera_relative_attitude(false, 0.0, q_ST, q_SB).valid);
-  // From the camera message's angles, read from dcm_ST as sim/sensor_camera.h
+  // From the camera message's angles, read from dcm_ST as sim/sensors/camera.h
   // documents (yaw = atan2(D12, D11), pitch = asin(-D13), roll = atan2(D23, D33)).
   const Mat3 D = dcm_from_quat(q_ST);
   const RelativeAttitude e =

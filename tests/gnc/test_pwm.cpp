@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "common/error.h"
-#include "gnc/pwm.h"
+#include "gnc/control/pwm.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "common/error.h"
-#include "gnc/riccati.h"
+#include "gnc/control/riccati.h"
 
 namespace {
 

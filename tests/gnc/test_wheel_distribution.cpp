@@ -1,5 +1,5 @@
 // Body torque -> N wheel torques with the pseudo-inverse of the nominal Z
-// (gnc/wheel_distribution.h). The wheel geometries are written out here:
+// (gnc/control/wheel_distribution.h). The wheel geometries are written out here:
 // tests/gnc must not use the simulator's copy. Z is well conditioned in every
 // case (singular values 1.15 for the pyramid, 1.28 .. 1.63 for the six-wheel
 // set), so the distribution is exact to a few roundings of O(1) numbers:
@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "common/error.h"
-#include "gnc/wheel_distribution.h"
+#include "gnc/control/wheel_distribution.h"
 
 namespace rvd {
 namespace {

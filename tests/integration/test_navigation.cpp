@@ -11,7 +11,7 @@
 
 #include "common/rotation.h"
 #include "gnc/flight_software.h"
-#include "gnc/kalman.h"
+#include "gnc/nav/kalman.h"
 #include "mission/scenario.h"
 #include "sim/world.h"
 

@@ -8,11 +8,11 @@
 #include "common/cw.h"
 #include "common/error.h"
 #include "common/rotation.h"
-#include "gnc/curvilinear.h"
+#include "gnc/guidance/curvilinear.h"
 #include "mission/run.h"
 #include "mission/scenario.h"
-#include "sim/integrator.h"
-#include "sim/orbit.h"
+#include "sim/dynamics/integrator.h"
+#include "sim/dynamics/orbit.h"
 #include "sim/world.h"
 
 namespace rvd {

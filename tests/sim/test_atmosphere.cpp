@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common/error.h"
-#include "sim/atmosphere.h"
+#include "sim/environment/atmosphere.h"
 #include "support/test_support.h"
 
 namespace rvd {

@@ -9,7 +9,7 @@
 
 #include "common/error.h"
 #include "common/rotation.h"
-#include "sim/drag.h"
+#include "sim/environment/drag.h"
 #include "support/test_support.h"
 
 namespace rvd {

@@ -10,8 +10,8 @@
 
 #include "common/frames.h"
 #include "common/rotation.h"
-#include "sim/gravity.h"
-#include "sim/integrator.h"
+#include "sim/dynamics/integrator.h"
+#include "sim/environment/gravity.h"
 #include "support/test_support.h"
 
 namespace rvd {

@@ -1,4 +1,4 @@
-// Gravity-gradient torque (sim/gravity_gradient.h, thesis Eq. 3.46).
+// Gravity-gradient torque (sim/environment/gravity_gradient.h, thesis Eq. 3.46).
 //
 // Three kinds of check: the torque vanishes when a principal axis is on the
 // local vertical; the closed form of a single-axis tilt; and an independent
@@ -27,8 +27,8 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/gravity_gradient.h"
-#include "sim/orbit.h"
+#include "sim/dynamics/orbit.h"
+#include "sim/environment/gravity_gradient.h"
 #include "support/test_support.h"
 
 namespace rvd {

@@ -11,8 +11,8 @@
 #include "common/cw.h"
 #include "common/frames.h"
 #include "common/rotation.h"
-#include "sim/integrator.h"
-#include "sim/orbit_dynamics.h"
+#include "sim/dynamics/integrator.h"
+#include "sim/dynamics/orbit_dynamics.h"
 #include "support/test_support.h"
 
 namespace rvd {

@@ -1,4 +1,4 @@
-// Reaction control system (sim/rcs.h): the Table 3.16 layout, one thruster
+// Reaction control system (sim/actuators/rcs.h): the Table 3.16 layout, one thruster
 // at a time, and the paired firings the thesis uses for pure force and pure
 // torque (§3.3.4). Everything is sums of cross products of O(1) numbers:
 // the tolerance is kRoundoff * F, with kRoundoff = 1e-14 (~45 eps) covering
@@ -8,7 +8,7 @@
 #include <array>
 #include <string>
 
-#include "sim/rcs.h"
+#include "sim/actuators/rcs.h"
 
 namespace rvd {
 namespace {

@@ -1,4 +1,4 @@
-// Reaction-wheel assembly (sim/reaction_wheels.h): torque saturation, speed
+// Reaction-wheel assembly (sim/actuators/reaction_wheels.h): torque saturation, speed
 // saturation and the body-frame sum. The model is algebra on a few numbers,
 // so expectations are exact or within a couple of ulps.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/reaction_wheels.h"
+#include "sim/actuators/reaction_wheels.h"
 
 namespace rvd {
 namespace {

@@ -1,4 +1,4 @@
-// Attitude dynamics (sim/rigid_body.h, Eq. 3.40) with the quaternion
+// Attitude dynamics (sim/dynamics/rigid_body.h, Eq. 3.40) with the quaternion
 // kinematics of common/rotation.h (Eq. 3.41), integrated the way the
 // simulator does: fixed-step RK4 at the 10 ms base step, inputs held over
 // each step, quaternion normalised after each step.
@@ -19,9 +19,9 @@
 #include <string>
 
 #include "common/rotation.h"
-#include "sim/integrator.h"
-#include "sim/reaction_wheels.h"
-#include "sim/rigid_body.h"
+#include "sim/actuators/reaction_wheels.h"
+#include "sim/dynamics/integrator.h"
+#include "sim/dynamics/rigid_body.h"
 
 namespace rvd {
 namespace {

@@ -1,4 +1,4 @@
-// Camera (sim/sensor_camera.h, thesis Eq. 3.97-3.108 with the ERRATA fixes):
+// Camera (sim/sensors/camera.h, thesis Eq. 3.97-3.108 with the ERRATA fixes):
 // status by range and field of view (NACQ / ACQ / CAMACQ), the relative
 // Euler angles read from dcm_CT = dcm_CB dcm_BT (Eq. 3.104-3.105) against
 // closed forms, their sign convention, errors linear in range (bias exactly,
@@ -16,7 +16,7 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/sensor_camera.h"
+#include "sim/sensors/camera.h"
 
 namespace rvd {
 namespace {

@@ -1,5 +1,5 @@
-// Sensor scheduling, delay line and faults (sim/sensor_common.h,
-// sim/sensor_delay.h); the Gauss-Markov process (thesis Eq. 3.80-3.81,
+// Sensor scheduling, delay line and faults (sim/sensors/common.h,
+// sim/sensors/delay.h); the Gauss-Markov process (thesis Eq. 3.80-3.81,
 // exact discretisation); saturation and quantisation (Eq. 3.83-3.86 with the
 // ERRATA word-length fix).
 //
@@ -17,8 +17,8 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/sensor_common.h"
-#include "sim/sensor_delay.h"
+#include "sim/sensors/common.h"
+#include "sim/sensors/delay.h"
 
 namespace rvd {
 namespace {

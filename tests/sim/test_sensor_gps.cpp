@@ -1,4 +1,4 @@
-// GPS receiver (sim/sensor_gps.h, thesis Eq. 3.67-3.71): the ECI -> ECEF
+// GPS receiver (sim/sensors/gps.h, thesis Eq. 3.67-3.71): the ECI -> ECEF
 // transformation of position and velocity against closed forms, each error
 // source alone, the week rollover, and the 1 Hz / 1 s delay schedule.
 //
@@ -14,7 +14,7 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/sensor_gps.h"
+#include "sim/sensors/gps.h"
 
 namespace rvd {
 namespace {

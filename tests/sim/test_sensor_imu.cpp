@@ -1,4 +1,4 @@
-// Inertial measurement unit (sim/sensor_imu.h, thesis Eq. 3.72-3.86): the
+// Inertial measurement unit (sim/sensors/imu.h, thesis Eq. 3.72-3.86): the
 // lever-arm specific force against the kinematics of a spinning body, then
 // each error source switched on alone: bias, scale factor, box and per-axis
 // misalignment, Gauss-Markov bias instability, white noise as velocity /
@@ -17,7 +17,7 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/sensor_imu.h"
+#include "sim/sensors/imu.h"
 
 namespace rvd {
 namespace {

@@ -1,5 +1,5 @@
-// The sensors' precomputed paths (sim/sensor_common.h AdcConverter,
-// sim/sensor_imu.h ImuModel, sim/sensor_star_tracker.h StarTrackerModel):
+// The sensors' precomputed paths (sim/sensors/common.h AdcConverter,
+// sim/sensors/imu.h ImuModel, sim/sensors/star_tracker.h StarTrackerModel):
 // the constants worked out once must give the same numbers, bit for bit,
 // and the same random draws as the models evaluated from their parameters.
 #include <gtest/gtest.h>
@@ -11,9 +11,9 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/sensor_common.h"
-#include "sim/sensor_imu.h"
-#include "sim/sensor_star_tracker.h"
+#include "sim/sensors/common.h"
+#include "sim/sensors/imu.h"
+#include "sim/sensors/star_tracker.h"
 
 namespace rvd {
 namespace {

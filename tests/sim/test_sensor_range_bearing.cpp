@@ -1,4 +1,4 @@
-// Radio finder and lidar (sim/sensor_range_bearing.h, thesis Eq. 3.88-3.96):
+// Radio finder and lidar (sim/sensors/range_bearing.h, thesis Eq. 3.88-3.96):
 // the azimuth / elevation definitions, the mounting offset (sign fixed
 // against Eq. 3.90) and rotation, acquisition and loss at the configured
 // ranges and field of view, the bias and the noise linear in range (noise
@@ -15,7 +15,7 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/sensor_range_bearing.h"
+#include "sim/sensors/range_bearing.h"
 
 namespace rvd {
 namespace {

@@ -1,4 +1,4 @@
-// Star tracker (sim/sensor_star_tracker.h, thesis Eq. 3.87): the error-free
+// Star tracker (sim/sensors/star_tracker.h, thesis Eq. 3.87): the error-free
 // tracker returns the true attitude through any mounting; the mounting bias
 // alone is the closed-form rotation; the random error per sensor axis at rest
 // and its growth with the body rate; loss of lock above the rate limit.
@@ -13,7 +13,7 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/sensor_star_tracker.h"
+#include "sim/sensors/star_tracker.h"
 
 namespace rvd {
 namespace {

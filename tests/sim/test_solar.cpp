@@ -1,4 +1,4 @@
-// The Sun, the Earth's shadow and solar pressure (sim/solar.h).
+// The Sun, the Earth's shadow and solar pressure (sim/environment/solar.h).
 //
 // Sun direction: against the Astronomical Almanac's low-precision solar
 // position (an independent analytic theory, stated accuracy 0.01 deg in
@@ -29,8 +29,8 @@
 
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/orbit.h"
-#include "sim/solar.h"
+#include "sim/dynamics/orbit.h"
+#include "sim/environment/solar.h"
 #include "support/test_support.h"
 
 namespace rvd {

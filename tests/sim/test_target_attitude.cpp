@@ -1,4 +1,4 @@
-// The target's imposed oscillation (sim/target_attitude.h): closed forms for
+// The target's imposed oscillation (sim/dynamics/target_attitude.h): closed forms for
 // one axis at a time, the 3-2-1 quaternion against the product of the
 // elementary DCMs of common/rotation.h, and the returned rate against
 // central differences of the returned quaternion through the kinematics
@@ -12,7 +12,7 @@
 #include <string>
 
 #include "common/rotation.h"
-#include "sim/target_attitude.h"
+#include "sim/dynamics/target_attitude.h"
 #include "support/test_support.h"
 
 namespace rvd {

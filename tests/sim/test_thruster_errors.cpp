@@ -1,4 +1,4 @@
-// Thruster error models (sim/thruster_errors.h, thesis Eq. 3.51-3.58).
+// Thruster error models (sim/actuators/thruster_errors.h, thesis Eq. 3.51-3.58).
 //
 // Deterministic checks compare with expressions written out here (an own
 // Rodrigues formula, hand-expanded cross products), tolerance a few
@@ -18,8 +18,8 @@
 
 #include "common/error.h"
 #include "common/rng.h"
-#include "sim/rcs.h"
-#include "sim/thruster_errors.h"
+#include "sim/actuators/rcs.h"
+#include "sim/actuators/thruster_errors.h"
 
 namespace rvd {
 namespace {

@@ -1,4 +1,4 @@
-// N-wheel reaction-wheel assembly with errors (sim/wheel_assembly.h, thesis
+// N-wheel reaction-wheel assembly with errors (sim/actuators/wheel_assembly.h, thesis
 // Eq. 3.59-3.66). Algebraic checks are exact or within a few roundings of
 // O(1) numbers (kRoundoff = 1e-14 relative, ~45 eps). The integrations use
 // the simulator's RK4 at 10 ms with inputs held over each step, bounded as in
@@ -12,10 +12,10 @@
 #include "common/error.h"
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/integrator.h"
-#include "sim/reaction_wheels.h"
-#include "sim/rigid_body.h"
-#include "sim/wheel_assembly.h"
+#include "sim/actuators/reaction_wheels.h"
+#include "sim/actuators/wheel_assembly.h"
+#include "sim/dynamics/integrator.h"
+#include "sim/dynamics/rigid_body.h"
 
 namespace rvd {
 namespace {
@@ -56,7 +56,7 @@ WheelValues from(const WheelVector& v) {
 
 TEST(WheelAssemblyTest, IdentityAxesAndUnitScalesReproduceTheThreeWheelModel) {
   // Z = I, K = 1, k_tau = 1, no misalignment, body at rest: the same applied
-  // torques, body torque, momentum and speeds as sim/reaction_wheels.h and
+  // torques, body torque, momentum and speeds as sim/actuators/reaction_wheels.h and
   // the world's telemetry (h / I), bit for bit, over random states around
   // and beyond the limits.
   ReactionWheelParams p;  // 0.2 kg m^2, 0.2 N m, 600 rad/s: h_max = 120 N m s

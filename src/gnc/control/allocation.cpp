@@ -2,7 +2,7 @@
 // Table 3.16). The pairs are searched over all 66 two-thruster combinations
 // of the flight software's geometry, so a changed layout or centre-of-mass
 // estimate needs no new table.
-#include "gnc/allocation.h"
+#include "gnc/control/allocation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // whose printed A matrix lacks the gravity-gradient stiffness in roll and
 // pitch, has the wrong sign on the yaw stiffness and on the orbit-rate part of
 // the roll row's rate coupling.
-#include "gnc/attitude_control.h"
+#include "gnc/control/attitude_control.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -12,7 +12,7 @@
 
 #include "common/error.h"
 #include "common/rotation.h"
-#include "gnc/riccati.h"
+#include "gnc/control/riccati.h"
 
 namespace rvd {
 namespace {

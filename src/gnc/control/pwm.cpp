@@ -1,6 +1,6 @@
 // Thruster pulse-width modulation (thesis Eq. 2.76-2.78, with two fixes: the
 // ERRATA's period factor in Eq. 2.76, and a strict "<" in Eq. 2.78).
-#include "gnc/pwm.h"
+#include "gnc/control/pwm.h"
 
 #include <algorithm>
 #include <cmath>

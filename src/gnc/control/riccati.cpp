@@ -2,7 +2,7 @@
 // Fortran 77: every argument goes by address, matrices are column-major (the
 // Eigen default), and gfortran appends one hidden length per CHARACTER
 // argument, in order, after the visible ones.
-#include "gnc/riccati.h"
+#include "gnc/control/riccati.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>

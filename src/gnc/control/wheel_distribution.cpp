@@ -1,4 +1,4 @@
-#include "gnc/wheel_distribution.h"
+#include "gnc/control/wheel_distribution.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>

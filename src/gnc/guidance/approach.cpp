@@ -1,4 +1,4 @@
-#include "gnc/guidance_approach.h"
+#include "gnc/guidance/approach.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,8 +8,8 @@
 #pragma once
 
 #include "common/types.h"
-#include "gnc/guidance.h"
-#include "gnc/guidance_classical.h"
+#include "gnc/guidance/classical.h"
+#include "gnc/guidance/guidance.h"
 
 namespace rvd {
 

@@ -1,11 +1,11 @@
-#include "gnc/guidance_classical.h"
+#include "gnc/guidance/classical.h"
 
 #include <cmath>
 #include <string>
 
 #include "common/cw.h"
 #include "common/error.h"
-#include "gnc/guidance_relative_lambert.h"
+#include "gnc/guidance/relative_lambert.h"
 
 namespace rvd {
 

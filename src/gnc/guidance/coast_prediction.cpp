@@ -1,5 +1,5 @@
 // Relative coast on the actual orbits (see coast_prediction.h).
-#include "gnc/coast_prediction.h"
+#include "gnc/guidance/coast_prediction.h"
 
 #include <algorithm>
 #include <cmath>

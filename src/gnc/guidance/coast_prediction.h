@@ -10,7 +10,7 @@
 // chasing it (measured on the nominal mission with e = 3e-4: 2.4 m/s flown
 // in the orbit raising for 1.9 m/s of net delta-V). Here instead both
 // vehicles are propagated on two-body + J2 gravity (the flight software's
-// own model, gnc/nav_orbit.h) from the estimated inertial state of the
+// own model, gnc/nav/orbit.h) from the estimated inertial state of the
 // target and the estimated relative state, and the relative state is read
 // in the target's Hill frame at the end (thesis Eq. 3.35-3.39, with the
 // frame's roll from the target's out-of-plane acceleration):
@@ -21,7 +21,7 @@
 #pragma once
 
 #include "common/types.h"
-#include "gnc/nav_orbit.h"
+#include "gnc/nav/orbit.h"
 
 namespace rvd {
 

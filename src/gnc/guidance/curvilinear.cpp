@@ -1,4 +1,4 @@
-#include "gnc/curvilinear.h"
+#include "gnc/guidance/curvilinear.h"
 
 #include <cmath>
 

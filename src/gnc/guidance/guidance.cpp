@@ -1,4 +1,4 @@
-#include "gnc/guidance.h"
+#include "gnc/guidance/guidance.h"
 
 #include <Eigen/QR>
 #include <algorithm>

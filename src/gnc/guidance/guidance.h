@@ -29,7 +29,7 @@ Vec3 continuous_lambert_accel(const Vec6& state, const Vec6& target, double w, d
 
 // The same law with the coast supplied: coast_end is where the state would
 // be at t_go without thrust (the CW law uses Phi(t_go) x; the transfer
-// guidance passes the coast on the estimated orbits, gnc/coast_prediction.h,
+// guidance passes the coast on the estimated orbits, gnc/guidance/coast_prediction.h,
 // in the same coordinates as state and target). The thrust's effect stays the
 // CW response: the plan is re-solved every cycle, so its O(e) error shrinks
 // with the remaining thrust. H-bar keeps the rolling-horizon CW law.

@@ -1,6 +1,6 @@
-#include "gnc/guidance_lqr.h"
+#include "gnc/guidance/lqr.h"
 
-#include "gnc/riccati.h"
+#include "gnc/control/riccati.h"
 
 namespace rvd {
 

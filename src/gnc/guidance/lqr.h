@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "common/types.h"
-#include "gnc/guidance_zemzev.h"
+#include "gnc/guidance/zemzev.h"
 
 namespace rvd {
 

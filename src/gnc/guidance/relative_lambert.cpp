@@ -1,4 +1,4 @@
-#include "gnc/guidance_relative_lambert.h"
+#include "gnc/guidance/relative_lambert.h"
 
 #include <Eigen/SVD>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "gnc/guidance_zemzev.h"
+#include "gnc/guidance/zemzev.h"
 
 #include "common/cw.h"
 #include "common/error.h"

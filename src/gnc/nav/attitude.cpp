@@ -1,5 +1,5 @@
 // Multiplicative EKF for attitude and gyro bias (see nav_attitude.h).
-#include "gnc/nav_attitude.h"
+#include "gnc/nav/attitude.h"
 
 #include <cmath>
 #include <cstddef>

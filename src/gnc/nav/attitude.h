@@ -28,13 +28,13 @@
 
 #include "common/rotation.h"
 #include "common/types.h"
-#include "gnc/kalman.h"
+#include "gnc/nav/kalman.h"
 
 namespace rvd {
 
 struct AttitudeEkfParams {
   // Gyro noise densities the filter assumes (see docs/navigation.md). The
-  // defaults match the simulated gyro (sim/sensor_imu.cpp): ARW 0.07
+  // defaults match the simulated gyro (sim/sensors/imu.cpp): ARW 0.07
   // deg/sqrt(h); its Gauss-Markov bias instability (0.3 deg/h, tau 300 s)
   // seen as a random walk over short times, sigma_u = sigma_GM sqrt(2 / tau).
   double gyro_arw_rad_sqrt_s = 2.0e-5;    // sigma_v [rad/s^(1/2)]

@@ -1,7 +1,7 @@
 // Kalman filter steps, Van Loan discretisation and the chi-square
 // distribution (see kalman.h). The only file of the navigation code that
 // holds Eigen decompositions and the matrix exponential.
-#include "gnc/kalman.h"
+#include "gnc/nav/kalman.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>

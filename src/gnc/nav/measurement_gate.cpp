@@ -1,4 +1,4 @@
-#include "gnc/measurement_gate.h"
+#include "gnc/nav/measurement_gate.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // Navigation function of the flight software (see navigation.h).
-#include "gnc/navigation.h"
+#include "gnc/nav/navigation.h"
 
 #include <algorithm>
 #include <cmath>

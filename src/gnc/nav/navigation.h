@@ -20,10 +20,10 @@
 #include "common/frames.h"
 #include "common/time.h"
 #include "common/types.h"
-#include "gnc/measurement_gate.h"
-#include "gnc/nav_attitude.h"
-#include "gnc/nav_orbit.h"
-#include "gnc/nav_relative.h"
+#include "gnc/nav/attitude.h"
+#include "gnc/nav/measurement_gate.h"
+#include "gnc/nav/orbit.h"
+#include "gnc/nav/relative.h"
 #include "link/frames.h"
 
 namespace rvd {

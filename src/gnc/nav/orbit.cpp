@@ -1,5 +1,5 @@
 // Absolute orbit EKF with two-body + J2 gravity (see nav_orbit.h).
-#include "gnc/nav_orbit.h"
+#include "gnc/nav/orbit.h"
 
 #include <algorithm>
 #include <cmath>

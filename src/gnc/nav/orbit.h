@@ -17,7 +17,7 @@
 
 #include "common/frames.h"
 #include "common/types.h"
-#include "gnc/kalman.h"
+#include "gnc/nav/kalman.h"
 
 namespace rvd {
 

@@ -1,5 +1,5 @@
 // Relative EKF in the target's Hill frame (see nav_relative.h).
-#include "gnc/nav_relative.h"
+#include "gnc/nav/relative.h"
 
 #include <cmath>
 

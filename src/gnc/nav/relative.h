@@ -17,7 +17,7 @@
 //   elevation = atan2(-z_S, sqrt(x_S^2 + y_S^2))
 // so a target "above" the boresight (towards -z_S, e.g. away from Earth for a
 // sensor aligned with the Hill axes) has positive elevation. This is the
-// convention of sim/sensor_range_bearing.h and link/sensor_messages.h
+// convention of sim/sensors/range_bearing.h and link/sensor_messages.h
 // (thesis Eq. 3.93 uses +z_S).
 //
 // All measurements carry their time of validity; the filter keeps its own
@@ -28,7 +28,7 @@
 #include <cstdint>
 
 #include "common/types.h"
-#include "gnc/kalman.h"
+#include "gnc/nav/kalman.h"
 
 namespace rvd {
 
@@ -194,7 +194,7 @@ RelativeAttitude camera_relative_attitude(bool valid, double time_s, const Quat&
 // The same from the camera message's 3-2-1 angles of the camera frame
 // relative to the target frame: dcm_ST = R_x(roll) R_y(pitch) R_z(yaw) with
 // the passive elementary rotations of common/rotation.h (the convention of
-// sim/sensor_camera.h: yaw = atan2(D12, D11), pitch = asin(-D13),
+// sim/sensors/camera.h: yaw = atan2(D12, D11), pitch = asin(-D13),
 // roll = atan2(D23, D33) of dcm_ST).
 RelativeAttitude camera_relative_attitude_321(bool valid, double time_s, double roll_rad,
                                               double pitch_rad, double yaw_rad, const Quat& q_SB);

@@ -1,4 +1,4 @@
-#include "sim/rcs.h"
+#include "sim/actuators/rcs.h"
 
 namespace rvd {
 

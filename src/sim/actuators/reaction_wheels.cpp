@@ -1,4 +1,4 @@
-#include "sim/reaction_wheels.h"
+#include "sim/actuators/reaction_wheels.h"
 
 #include <algorithm>
 

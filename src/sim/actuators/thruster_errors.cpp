@@ -1,4 +1,4 @@
-#include "sim/thruster_errors.h"
+#include "sim/actuators/thruster_errors.h"
 
 #include <algorithm>
 #include <cmath>

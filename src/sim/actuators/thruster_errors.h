@@ -1,5 +1,5 @@
 // Reaction control system with the error model of thesis §3.3.4, beside the
-// nominal rcs_output() of sim/rcs.h (which stays the error-free reference).
+// nominal rcs_output() of sim/actuators/rcs.h (which stays the error-free reference).
 //
 // Per thruster i (Table 3.16 layout or any ThrusterSet):
 //   magnitude   F_i = F_nom + dF_bias_i + dF_rand_i              (Eq. 3.51)
@@ -26,7 +26,7 @@
 #include "common/rng.h"
 #include "common/types.h"
 #include "link/frames.h"
-#include "sim/rcs.h"
+#include "sim/actuators/rcs.h"
 
 namespace rvd {
 

@@ -1,4 +1,4 @@
-#include "sim/wheel_assembly.h"
+#include "sim/actuators/wheel_assembly.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

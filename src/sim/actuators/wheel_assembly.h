@@ -1,5 +1,5 @@
 // Reaction-wheel assembly of N >= 3 wheels with errors (thesis §3.3.4,
-// Eq. 3.59-3.66), beside the fixed three-wheel model of sim/reaction_wheels.h
+// Eq. 3.59-3.66), beside the fixed three-wheel model of sim/actuators/reaction_wheels.h
 // (kept as the error-free reference).
 //
 // Geometry: the nominal spin axes are the unit columns of Z (3 x N, body
@@ -99,7 +99,7 @@ class WheelAssembly {
   // clipped to +-max_torque, scaled by k_tau, and cut to zero if it would
   // drive a wheel already at or beyond its speed limit further (braking is
   // always allowed). The limit is checked once per step, so a wheel may pass
-  // it by one step of torque, as in sim/reaction_wheels.h.
+  // it by one step of torque, as in sim/actuators/reaction_wheels.h.
   WheelValues applied_torque(const WheelValues& commanded_Nm, const WheelValues& momentum_Nms,
                              const Vec3& omega_BN_B) const;
 

@@ -1,4 +1,4 @@
-#include "sim/orbit.h"
+#include "sim/dynamics/orbit.h"
 
 #include <cmath>
 

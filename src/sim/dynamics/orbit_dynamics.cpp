@@ -1,4 +1,4 @@
-#include "sim/orbit_dynamics.h"
+#include "sim/dynamics/orbit_dynamics.h"
 
 namespace rvd {
 

@@ -4,8 +4,8 @@
 //
 //   d/dt [r; v] = [v; a_grav(r) + a_drag(r, v) + a_extra]
 //
-// a_grav: two-body + J2 (sim/gravity.h); a_drag: co-rotating atmosphere
-// (sim/drag.h); a_extra: anything the caller adds (thrust F_N / m, ...).
+// a_grav: two-body + J2 (sim/environment/gravity.h); a_drag: co-rotating atmosphere
+// (sim/environment/drag.h); a_extra: anything the caller adds (thrust F_N / m, ...).
 // The Earth's rotation is EarthRotation's constant-rate spin about the pole
 // of the epoch; drag needs only its pole and rate (the atmospheres here are
 // axisymmetric and static), so the derivative does not call ERFA.
@@ -14,9 +14,9 @@
 #include "common/frames.h"
 #include "common/time.h"
 #include "common/types.h"
-#include "sim/atmosphere.h"
-#include "sim/drag.h"
-#include "sim/gravity.h"
+#include "sim/environment/atmosphere.h"
+#include "sim/environment/drag.h"
+#include "sim/environment/gravity.h"
 
 namespace rvd {
 

@@ -1,4 +1,4 @@
-#include "sim/rigid_body.h"
+#include "sim/dynamics/rigid_body.h"
 
 namespace rvd {
 

@@ -1,4 +1,4 @@
-#include "sim/target_attitude.h"
+#include "sim/dynamics/target_attitude.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "sim/atmosphere.h"
+#include "sim/environment/atmosphere.h"
 
 #include <cmath>
 #include <string>

@@ -1,4 +1,4 @@
-#include "sim/drag.h"
+#include "sim/environment/drag.h"
 
 #include "common/error.h"
 

@@ -7,7 +7,7 @@
 //   a     = -1/2 rho(h) (Cd A / m) |v_rel| v_rel
 //
 // with rho at the vehicle's geodetic altitude h (WGS84, common/frames.h) from
-// the selected atmosphere (sim/atmosphere.h). Each vehicle has its own
+// the selected atmosphere (sim/environment/atmosphere.h). Each vehicle has its own
 // ballistic coefficient; the relative effect is the difference of the two
 // accelerations. Inputs and outputs in ECI (N), SI units.
 //
@@ -17,7 +17,7 @@
 
 #include "common/frames.h"
 #include "common/types.h"
-#include "sim/atmosphere.h"
+#include "sim/environment/atmosphere.h"
 
 namespace rvd {
 

@@ -1,4 +1,4 @@
-#include "sim/gravity.h"
+#include "sim/environment/gravity.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "sim/gravity_gradient.h"
+#include "sim/environment/gravity_gradient.h"
 
 #include <cmath>
 

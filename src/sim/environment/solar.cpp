@@ -1,4 +1,4 @@
-#include "sim/solar.h"
+#include "sim/environment/solar.h"
 
 #include <erfa.h>
 

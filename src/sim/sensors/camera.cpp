@@ -1,4 +1,4 @@
-#include "sim/sensor_camera.h"
+#include "sim/sensors/camera.h"
 
 #include <algorithm>
 #include <cmath>

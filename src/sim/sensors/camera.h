@@ -27,8 +27,8 @@
 #include "common/rng.h"
 #include "common/types.h"
 #include "link/sensor_messages.h"
-#include "sim/sensor_common.h"
-#include "sim/sensor_range_bearing.h"
+#include "sim/sensors/common.h"
+#include "sim/sensors/range_bearing.h"
 
 namespace rvd {
 

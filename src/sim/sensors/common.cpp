@@ -1,4 +1,4 @@
-#include "sim/sensor_common.h"
+#include "sim/sensors/common.h"
 
 #include <algorithm>
 #include <string>

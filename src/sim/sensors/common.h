@@ -33,7 +33,7 @@
 #include "common/error.h"
 #include "common/types.h"
 #include "link/frames.h"
-#include "sim/sensor_delay.h"
+#include "sim/sensors/delay.h"
 
 namespace rvd {
 

@@ -1,4 +1,4 @@
-#include "sim/sensor_gps.h"
+#include "sim/sensors/gps.h"
 
 #include <cmath>
 

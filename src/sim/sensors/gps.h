@@ -14,7 +14,7 @@
 #include "common/time.h"
 #include "common/types.h"
 #include "link/sensor_messages.h"
-#include "sim/sensor_common.h"
+#include "sim/sensors/common.h"
 
 namespace rvd {
 

@@ -1,4 +1,4 @@
-#include "sim/sensor_imu.h"
+#include "sim/sensors/imu.h"
 
 #include <cmath>
 #include <string>

@@ -24,7 +24,7 @@
 #include "common/rng.h"
 #include "common/types.h"
 #include "link/sensor_messages.h"
-#include "sim/sensor_common.h"
+#include "sim/sensors/common.h"
 
 namespace rvd {
 

@@ -1,4 +1,4 @@
-#include "sim/sensor_range_bearing.h"
+#include "sim/sensors/range_bearing.h"
 
 #include <cmath>
 #include <string>

@@ -1,4 +1,4 @@
-#include "sim/sensor_star_tracker.h"
+#include "sim/sensors/star_tracker.h"
 
 #include <cmath>
 

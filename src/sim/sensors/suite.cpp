@@ -1,4 +1,4 @@
-#include "sim/sensor_suite.h"
+#include "sim/sensors/suite.h"
 
 #include "common/frames.h"
 #include "common/rotation.h"

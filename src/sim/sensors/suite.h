@@ -8,12 +8,12 @@
 #include "common/rng.h"
 #include "common/time.h"
 #include "link/frames.h"
-#include "sim/sensor_camera.h"
-#include "sim/sensor_common.h"
-#include "sim/sensor_gps.h"
-#include "sim/sensor_imu.h"
-#include "sim/sensor_range_bearing.h"
-#include "sim/sensor_star_tracker.h"
+#include "sim/sensors/camera.h"
+#include "sim/sensors/common.h"
+#include "sim/sensors/gps.h"
+#include "sim/sensors/imu.h"
+#include "sim/sensors/range_bearing.h"
+#include "sim/sensors/star_tracker.h"
 
 namespace rvd {
 
