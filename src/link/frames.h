@@ -14,8 +14,6 @@
 namespace rvd {
 
 inline constexpr int kThrusterCount = 12;
-// The first-cut wheel set: one wheel per body axis.
-inline constexpr int kWheelCount = 3;
 // Room for up to this many reaction wheels in the link frames; the frames
 // carry the actual count.
 inline constexpr int kMaxWheels = 8;

@@ -19,7 +19,7 @@
 #include <string>
 
 #include "common/rotation.h"
-#include "sim/actuators/reaction_wheels.h"
+#include "sim/actuators/wheel_assembly.h"
 #include "sim/dynamics/integrator.h"
 #include "sim/dynamics/rigid_body.h"
 
@@ -235,24 +235,22 @@ struct WheelRun {
 // Motor torques from cmd(t), sampled at the start of each step and passed
 // through the wheel model (held over the step, as the simulator does).
 template <typename Command>
-WheelRun propagate_with_wheels(const InertiaProperties& inertia, const ReactionWheelParams& p,
+WheelRun propagate_with_wheels(const InertiaProperties& inertia, const WheelAssembly& wheels,
                                WheelState x, double duration, Command&& cmd) {
   WheelRun run;
   const long steps = std::lround(duration / kStep);
   for (long k = 0; k < steps; ++k) {
     const double t = k * kStep;
-    const WheelVector h{x[7], x[8], x[9]};
-    const WheelVector want = cmd(t);
-    const WheelVector tau = applied_wheel_torque(p, h, want);
-    for (int i = 0; i < kWheelCount; ++i) run.saturated |= (tau[i] == 0.0 && want[i] != 0.0);
-    const Vec3 tau_B = wheel_vector_B(p, tau);
+    const Vec3 want = cmd(t);
+    const WheelValues tau = wheels.applied_torque(want, x.tail<3>(), x.segment<3>(4));
+    for (int i = 0; i < 3; ++i) run.saturated |= (tau[i] == 0.0 && want[i] != 0.0);
+    const Vec3 tau_B = wheels.momentum_rate_B(tau);
     auto f = [&](double, const WheelState& s) {
-      const WheelVector hs{s[7], s[8], s[9]};
       WheelState d;
       d.head<4>() = quat_rate_wxyz(s.head<4>(), s.segment<3>(4));
       d.segment<3>(4) = angular_acceleration(inertia, s.segment<3>(4), Vec3::Zero(),
-                                             wheel_vector_B(p, hs), tau_B);
-      d.tail<3>() = Vec3(tau[0], tau[1], tau[2]);
+                                             wheels.momentum_B(s.tail<3>()), tau_B);
+      d.tail<3>() = wheels.momentum_rate(tau);
       return d;
     };
     x = rk4_step(x, t, kStep, f);
@@ -262,10 +260,15 @@ WheelRun propagate_with_wheels(const InertiaProperties& inertia, const ReactionW
   return run;
 }
 
-Vec3 total_momentum_N(const InertiaProperties& inertia, const ReactionWheelParams& p,
+Vec3 total_momentum_N(const InertiaProperties& inertia, const WheelAssembly& wheels,
                       const WheelState& s) {
-  const Vec3 h_B = inertia.J_B * s.segment<3>(4) + wheel_vector_B(p, {s[7], s[8], s[9]});
+  const Vec3 h_B = inertia.J_B * s.segment<3>(4) + wheels.momentum_B(s.tail<3>());
   return quat_from_wxyz(s[0], s[1], s[2], s[3]) * h_B;
+}
+
+// One wheel per body axis, 0.2 kg m^2, 0.2 N m, 600 rad/s.
+WheelAssembly three_axis_wheels() {
+  return WheelAssembly(identical_wheels(WheelAxes(Mat3::Identity()), 0.2, 0.2, 600.0));
 }
 
 TEST(RigidBodyTest, WheelTorquesConserveTotalMomentum) {
@@ -276,24 +279,23 @@ TEST(RigidBodyTest, WheelTorquesConserveTotalMomentum) {
   Mat3 j;
   j << 2800, -60, 25, -60, 3600, -40, 25, -40, 4200;
   const InertiaProperties inertia = InertiaProperties::from(j);
-  ReactionWheelParams p;
-  p.axis_B = {Vec3(1, 0.1, 0).normalized(), Vec3(0, 1, 0.2).normalized(),
-              Vec3(0.1, -0.1, 1).normalized()};
-  p.inertia_kgm2 = 0.05;
-  p.max_torque_Nm = 0.05;
-  p.max_speed_rad_s = 300.0;  // h_max = 15 N m s, reached by wheel 0 after 300 s
+  WheelAxes axes(3, 3);
+  axes << Vec3(1, 0.1, 0).normalized(), Vec3(0, 1, 0.2).normalized(),
+      Vec3(0.1, -0.1, 1).normalized();
+  // h_max = 15 N m s, reached by wheel 0 after about 300 s.
+  const WheelAssembly wheels(identical_wheels(axes, 0.05, 0.05, 300.0));
   const Quat q0 = Quat(0.9, 0.1, -0.3, 0.2).normalized();
   WheelState x0;
   x0 << q0.w(), q0.x(), q0.y(), q0.z(), 0.01, -0.02, 0.015, 2.0, -1.0, 0.5;
   auto cmd = [](double t) {
-    return WheelVector{0.08, 0.03 * std::sin(0.05 * t), -0.04 * std::cos(0.02 * t)};
+    return Vec3(0.08, 0.03 * std::sin(0.05 * t), -0.04 * std::cos(0.02 * t));
   };
-  const WheelRun run = propagate_with_wheels(inertia, p, x0, 600.0, cmd);
+  const WheelRun run = propagate_with_wheels(inertia, wheels, x0, 600.0, cmd);
   EXPECT_TRUE(run.saturated);
-  const Vec3 h0 = total_momentum_N(inertia, p, x0);
+  const Vec3 h0 = total_momentum_N(inertia, wheels, x0);
   // The body rate reaches ~|h_wheels| / J ~ 0.01 rad/s: rate scale 0.05.
   const double bound = rk4_bound(0.05, kStep, 600.0 / kStep);
-  EXPECT_LT((total_momentum_N(inertia, p, run.x) - h0).norm() / h0.norm(), bound);
+  EXPECT_LT((total_momentum_N(inertia, wheels, run.x) - h0).norm() / h0.norm(), bound);
 }
 
 TEST(RigidBodyTest, WheelSpinUpCountersBody) {
@@ -303,13 +305,12 @@ TEST(RigidBodyTest, WheelSpinUpCountersBody) {
   // parallel, so the gyroscopic term vanishes).
   const Vec3 principal(2800, 3600, 4200);
   const InertiaProperties inertia = InertiaProperties::from(principal.asDiagonal());
-  const ReactionWheelParams p;
+  const WheelAssembly wheels = three_axis_wheels();
   const double tau = 0.1, t = 200.0;
   WheelState x0 = WheelState::Zero();
   x0[0] = 1.0;
-  const WheelRun run = propagate_with_wheels(inertia, p, x0, t, [&](double) {
-    return WheelVector{tau, 0, 0};
-  });
+  const WheelRun run =
+      propagate_with_wheels(inertia, wheels, x0, t, [&](double) { return Vec3(tau, 0, 0); });
   const double w = -tau * t / principal.x();
   const double theta = -0.5 * tau * t * t / principal.x();
   const double bound = rk4_bound(std::abs(w), kStep, t / kStep);
@@ -328,7 +329,7 @@ TEST(RigidBodyTest, WheelGyroscopicNutation) {
   // h / I, the gyroscopic effect the thesis tests (Appendix A).
   const double i = 2000.0, i3 = 3000.0, h = 20.0;
   const InertiaProperties inertia = InertiaProperties::from(Vec3(i, i, i3).asDiagonal());
-  const ReactionWheelParams p;
+  const WheelAssembly wheels = three_axis_wheels();
   const Vec3 w0(0.002, -0.001, 0.003);
   WheelState x = WheelState::Zero();
   x[0] = 1.0;
@@ -336,9 +337,8 @@ TEST(RigidBodyTest, WheelGyroscopicNutation) {
   x[9] = h;
   const double omega = (h + (i3 - i) * w0.z()) / i;
   const double t = 300.0;
-  const WheelRun run = propagate_with_wheels(inertia, p, x, t, [](double) {
-    return WheelVector{0, 0, 0};
-  });
+  const WheelRun run =
+      propagate_with_wheels(inertia, wheels, x, t, [](double) { return Vec3::Zero().eval(); });
   const double c = std::cos(omega * t), s = std::sin(omega * t);
   const Vec3 w_want(c * w0.x() - s * w0.y(), s * w0.x() + c * w0.y(), w0.z());
   const double bound = rk4_bound(omega, kStep, t / kStep);

@@ -5,6 +5,7 @@
 // test_rigid_body.cpp: N (3 |omega| h)^5 / 120 truncation plus 8 eps per step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -12,7 +13,6 @@
 #include "common/error.h"
 #include "common/rng.h"
 #include "common/rotation.h"
-#include "sim/actuators/reaction_wheels.h"
 #include "sim/actuators/wheel_assembly.h"
 #include "sim/dynamics/integrator.h"
 #include "sim/dynamics/rigid_body.h"
@@ -44,92 +44,93 @@ WheelValues values(std::initializer_list<double> v) {
   return w;
 }
 
-WheelAxes axes_of(const ReactionWheelParams& p) {
-  WheelAxes z(3, kWheelCount);
-  for (int i = 0; i < kWheelCount; ++i) z.col(i) = p.axis_B[i];
-  return z;
+// The error-free three-wheel set, one wheel per body axis: 0.2 kg m^2,
+// 0.2 N m, 600 rad/s, so h_max = 120 N m s.
+WheelAssembly three_axis_wheels() {
+  return WheelAssembly(identical_wheels(WheelAxes(Mat3::Identity()), 0.2, 0.2, 600.0));
+}
+constexpr double kThreeAxisMaxMomentum = 0.2 * 600.0;
+
+TEST(WheelAssemblyTest, TorqueWithinLimitsPassesThrough) {
+  const WheelAssembly w = three_axis_wheels();
+  const WheelValues out =
+      w.applied_torque(values({0.1, -0.15, 0.2}), values({0.0, 10.0, -50.0}), Vec3::Zero());
+  EXPECT_EQ(out, values({0.1, -0.15, 0.2}));
+  EXPECT_EQ(w.applied_torque(WheelValues::Zero(3), WheelValues::Zero(3), Vec3::Zero()),
+            WheelValues::Zero(3));
 }
 
-WheelValues from(const WheelVector& v) {
-  return values({v[0], v[1], v[2]});
+TEST(WheelAssemblyTest, TorqueSaturation) {
+  // Commands beyond the motor's limit are clipped to it, sign kept, each
+  // wheel on its own.
+  const WheelAssembly w = three_axis_wheels();
+  const WheelValues out =
+      w.applied_torque(values({0.5, -3.0, 0.2000001}), WheelValues::Zero(3), Vec3::Zero());
+  EXPECT_EQ(out, values({0.2, -0.2, 0.2}));
 }
 
-TEST(WheelAssemblyTest, IdentityAxesAndUnitScalesReproduceTheThreeWheelModel) {
-  // Z = I, K = 1, k_tau = 1, no misalignment, body at rest: the same applied
-  // torques, body torque, momentum and speeds as sim/actuators/reaction_wheels.h and
-  // the world's telemetry (h / I), bit for bit, over random states around
-  // and beyond the limits.
-  ReactionWheelParams p;  // 0.2 kg m^2, 0.2 N m, 600 rad/s: h_max = 120 N m s
-  const WheelAssembly w(
-      identical_wheels(axes_of(p), p.inertia_kgm2, p.max_torque_Nm, p.max_speed_rad_s));
-  Rng rng(3, "wheels");
-  const double h_max = p.max_speed_rad_s * p.inertia_kgm2;
-  for (int k = 0; k < 5000; ++k) {
-    WheelVector h, cmd;
-    for (int i = 0; i < kWheelCount; ++i) {
-      const double u = rng.uniform();
-      h[i] = u < 0.1 ? h_max : u < 0.2 ? -h_max : 1.2 * h_max * rng.uniform(-1.0, 1.0);
-      cmd[i] = 0.4 * rng.uniform(-1.0, 1.0);
-    }
-    const WheelVector want = applied_wheel_torque(p, h, cmd);
-    const WheelValues tau = w.applied_torque(from(cmd), from(h), Vec3::Zero());
-    EXPECT_EQ(tau, from(want));
-    EXPECT_EQ(w.body_torque_B(tau), -wheel_vector_B(p, want));
-    EXPECT_EQ(w.momentum_rate_B(tau), wheel_vector_B(p, want));
-    EXPECT_EQ(w.momentum_B(from(h)), wheel_vector_B(p, h));
-    EXPECT_EQ(w.momentum_rate(tau), tau);
-    const WheelValues speed = w.speed_rad_s(from(h), Vec3::Zero());
-    for (int i = 0; i < kWheelCount; ++i) EXPECT_EQ(speed[i], h[i] / p.inertia_kgm2);
+TEST(WheelAssemblyTest, SpeedSaturationBlocksOnlyTheIncreasingDirection) {
+  const WheelAssembly w = three_axis_wheels();
+  const double h_max = kThreeAxisMaxMomentum;
+  // At +max speed: no further positive torque, braking allowed.
+  for (double h : {h_max, h_max * 1.01}) {
+    const WheelValues out =
+        w.applied_torque(values({0.1, -0.1, 0.5}), values({h, h, h}), Vec3::Zero());
+    EXPECT_EQ(out, values({0.0, -0.1, 0.0})) << h;
   }
-  // Tilted, non-orthogonal axes (as in test_rigid_body.cpp): the same sums,
-  // up to the order of the additions.
-  p.axis_B = {Vec3(1, 0.1, 0).normalized(), Vec3(0, 1, 0.2).normalized(),
-              Vec3(0.1, -0.1, 1).normalized()};
-  const WheelAssembly tilted(
-      identical_wheels(axes_of(p), p.inertia_kgm2, p.max_torque_Nm, p.max_speed_rad_s));
-  const WheelVector h{2.0, -1.0, 0.5};
-  EXPECT_LT((tilted.momentum_B(from(h)) - wheel_vector_B(p, h)).norm(), 4 * kEps * 2.5);
+  // At -max speed, mirrored.
+  for (double h : {-h_max, -h_max * 1.01}) {
+    const WheelValues out =
+        w.applied_torque(values({-0.1, 0.1, -0.5}), values({h, h, h}), Vec3::Zero());
+    EXPECT_EQ(out, values({0.0, 0.1, 0.0})) << h;
+  }
+  // Just below the limit the wheel still accelerates.
+  const WheelValues below = w.applied_torque(
+      values({0.1, -0.1, 0.0}), values({0.999 * h_max, -0.999 * h_max, 0.0}), Vec3::Zero());
+  EXPECT_EQ(below, values({0.1, -0.1, 0.0}));
+  // One wheel saturated does not affect the others.
+  const WheelValues mixed =
+      w.applied_torque(values({0.1, 0.1, 0.1}), values({h_max, 0.0, -h_max}), Vec3::Zero());
+  EXPECT_EQ(mixed, values({0.0, 0.1, 0.1}));
 }
 
-TEST(WheelAssemblyTest, IdentityAssemblyIntegratesLikeTheWorldModel) {
-  // 100 s of the world's attitude + wheel equations, once with the three-wheel
-  // functions and once with the assembly (Z = I): identical states.
-  Mat3 j;
-  j << 2800, -60, 25, -60, 3600, -40, 25, -40, 4200;
-  const InertiaProperties inertia = InertiaProperties::from(j);
-  const ReactionWheelParams p;
-  const WheelAssembly w(
-      identical_wheels(axes_of(p), p.inertia_kgm2, p.max_torque_Nm, p.max_speed_rad_s));
-  using State = Eigen::Matrix<double, 10, 1>;  // [q_NB, omega_BN_B, h]
-  State a;
-  a << 1, 0, 0, 0, 0.01, -0.02, 0.005, 3.0, -2.0, 1.0;
-  State b = a;
-  for (int k = 0; k < 10000; ++k) {
-    const double t = k * kStep;
-    const WheelVector cmd{0.1 * std::sin(0.1 * t), 0.15, -0.05 * std::cos(0.03 * t)};
-    const WheelVector tau_a = applied_wheel_torque(p, {a[7], a[8], a[9]}, cmd);
-    const WheelValues tau_b = w.applied_torque(from(cmd), b.tail<3>(), Vec3::Zero());
-    auto fa = [&](double, const State& s) {
-      State d;
-      d.head<4>() = quat_rate_wxyz(s.head<4>(), s.segment<3>(4));
-      d.segment<3>(4) =
-          angular_acceleration(inertia, s.segment<3>(4), Vec3::Zero(),
-                               wheel_vector_B(p, {s[7], s[8], s[9]}), wheel_vector_B(p, tau_a));
-      d.tail<3>() = Vec3(tau_a[0], tau_a[1], tau_a[2]);
-      return d;
-    };
-    auto fb = [&](double, const State& s) {
-      State d;
-      d.head<4>() = quat_rate_wxyz(s.head<4>(), s.segment<3>(4));
-      d.segment<3>(4) = angular_acceleration(inertia, s.segment<3>(4), Vec3::Zero(),
-                                             w.momentum_B(s.tail<3>()), w.momentum_rate_B(tau_b));
-      d.tail<3>() = w.momentum_rate(tau_b);
-      return d;
-    };
-    a = rk4_step(a, t, kStep, fa);
-    b = rk4_step(b, t, kStep, fb);
+TEST(WheelAssemblyTest, SpinUpStopsAtMaxSpeed) {
+  // Drive one wheel at full torque for longer than it takes to reach max
+  // speed (h_max / tau_max = 600 s), at the 10 ms step with the torque held
+  // over each step. The limit is checked at the start of a step, so the
+  // wheel may overshoot by at most one step's worth, tau_max * dt; after
+  // that it holds. Reversing the command brings it back down.
+  const WheelAssembly w = three_axis_wheels();
+  const double h_max = kThreeAxisMaxMomentum, tau_max = 0.2;
+  WheelValues h = WheelValues::Zero(3);
+  double h_peak = 0;
+  for (int k = 0; k < 70000; ++k) {  // 700 s
+    h += w.momentum_rate(w.applied_torque(values({1.0, 0, 0}), h, Vec3::Zero())) * kStep;
+    h_peak = std::max(h_peak, h[0]);
   }
-  EXPECT_EQ(a, b);
+  EXPECT_GE(h_peak, h_max);
+  EXPECT_LE(h_peak, h_max + tau_max * kStep * (1 + 1e-12));
+  EXPECT_EQ(h[0], h_peak);  // held at the limit, not oscillating
+  EXPECT_EQ(w.applied_torque(values({-1.0, 0, 0}), h, Vec3::Zero())[0], -tau_max);
+}
+
+TEST(WheelAssemblyTest, MomentumAndTorqueInBodyAxes) {
+  // One wheel per body axis: the sums are the per-wheel vectors themselves,
+  // the body feels the opposite of the motor torques, speeds are h / I.
+  const WheelAssembly w = three_axis_wheels();
+  const WheelValues h = values({1.5, -2.0, 0.25});
+  EXPECT_EQ(w.momentum_B(h), Vec3(1.5, -2.0, 0.25));
+  EXPECT_EQ(w.momentum_rate_B(h), Vec3(1.5, -2.0, 0.25));
+  EXPECT_EQ(w.body_torque_B(h), Vec3(-1.5, 2.0, -0.25));
+  EXPECT_EQ(w.speed_rad_s(h, Vec3::Zero()), values({1.5 / 0.2, -2.0 / 0.2, 0.25 / 0.2}));
+  // Tilted, non-orthogonal axes: sum of a_i s_i.
+  const Vec3 a0 = Vec3(1, 1, 0).normalized(), a1 = Vec3(0, 1, 1).normalized(),
+             a2 = Vec3(1, 0, 1).normalized();
+  WheelAxes z(3, 3);
+  z << a0, a1, a2;
+  const WheelAssembly tilted(identical_wheels(z, 0.2, 0.2, 600.0));
+  const Vec3 want = 2.0 * a0 - 1.0 * a1 + 3.0 * a2;
+  EXPECT_LT((tilted.momentum_B(values({2.0, -1.0, 3.0})) - want).norm(), 4 * kEps * want.norm());
 }
 
 TEST(WheelAssemblyTest, PyramidGivesTheBodyTorqueOfItsAxes) {

@@ -117,8 +117,8 @@ WheelValues WheelAssembly::applied_torque(const WheelValues& cmd, const WheelVal
   WheelValues out(count());
   for (int i = 0; i < count(); ++i) {
     const double i_w = inertia_kgm2_[i];
-    // The speed test is done on momenta, h - I a.omega against I Omega_max,
-    // which for omega = 0 and K = 1 is exactly the test of reaction_wheels.cpp.
+    // The speed test is done on momenta, h - I a.omega against I Omega_max
+    // (for omega = 0 and K = 1: |h| against I_nom Omega_max).
     const double h_rel = h[i] - i_w * axes_B_.col(i).dot(omega_BN_B);
     const double h_max = params_.max_speed_rad_s[i] * i_w;
     const double limit = params_.max_torque_Nm[i];

@@ -1,6 +1,5 @@
 // Reaction-wheel assembly of N >= 3 wheels with errors (thesis §3.3.4,
-// Eq. 3.59-3.66), beside the fixed three-wheel model of sim/actuators/reaction_wheels.h
-// (kept as the error-free reference).
+// Eq. 3.59-3.66); without errors it is the ideal wheel set of Eq. 3.40.
 //
 // Geometry: the nominal spin axes are the unit columns of Z (3 x N, body
 // axes, Eq. 3.65-3.66). Each wheel's true axis is its nominal axis turned by
@@ -99,7 +98,7 @@ class WheelAssembly {
   // clipped to +-max_torque, scaled by k_tau, and cut to zero if it would
   // drive a wheel already at or beyond its speed limit further (braking is
   // always allowed). The limit is checked once per step, so a wheel may pass
-  // it by one step of torque, as in sim/actuators/reaction_wheels.h.
+  // it by one step of torque.
   WheelValues applied_torque(const WheelValues& commanded_Nm, const WheelValues& momentum_Nms,
                              const Vec3& omega_BN_B) const;
 
