@@ -207,3 +207,13 @@ add_test(NAME cli.fault_tolerance
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_tolerance.sh $<TARGET_FILE:rvdsim>
           $<TARGET_FILE:rvdgnc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.fault_tolerance PROPERTIES LABELS reliability TIMEOUT 300 RUN_SERIAL TRUE)
+
+# report.html (docs/report.md): a short run, a compare and a campaign, each
+# report opened in headless Chromium (software WebGL), every number shown
+# checked against its file; screenshots in build/tests/report/. Skipped
+# (exit 77) without chromium. file:// pages only, no server, no network.
+add_test(NAME report.browser
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.py $<TARGET_FILE:rvdsim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report)
+set_tests_properties(report.browser PROPERTIES LABELS report TIMEOUT 600 SKIP_RETURN_CODE 77
+  ENVIRONMENT TMPDIR=${RVDSIM_TEST_TMPDIR})
