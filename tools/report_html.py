@@ -564,6 +564,15 @@ def compare_figures(folder, laws):
                    "y": [num(t["r_CT_H_z_m"][i]) for i in sel]})
         xy_.append({"label": law, "x": [num(t["r_CT_H_x_m"][i]) for i in sel],
                     "y": [num(t["r_CT_H_y_m"][i]) for i in sel]})
+    force = []
+    for law, _ in tracks:
+        g = read_csv(os.path.join(folder, law, "gnc.csv"),
+                     ["r_est_H_x_m", "accel_cmd_H_x_mps2", "accel_cmd_H_y_mps2", "accel_cmd_H_z_mps2",
+                      "mass_est_kg"])
+        if g is not None and g["_n"] and "mass_est_kg" in g:
+            s = stride_of(g["_n"])
+            f = norm3(g["accel_cmd_H_x_mps2"], g["accel_cmd_H_y_mps2"], g["accel_cmd_H_z_mps2"]) * g["mass_est_kg"]
+            force.append({"label": law, "x": pick(g["r_est_H_x_m"], s), "y": pick(f, s)})
     src = "<law>/truth.csv#r_CT_H_x_m,r_CT_H_z_m"
     return [xy("cmp_traj", "Trajectories, V-bar / R-bar", "V-bar x [m]", "R-bar z [m] (towards Earth)",
                src, whole, invert_y=True),
@@ -571,6 +580,8 @@ def compare_figures(folder, laws):
                src, xz, invert_y=True),
             xy("cmp_approach_y", "Final approach (x > -550 m): H-bar offset", "V-bar x [m]", "H-bar y [m]",
                "<law>/truth.csv#r_CT_H_x_m,r_CT_H_y_m", xy_),
+            xy("cmp_force", "Guidance force |m a| against V-bar distance", "V-bar x (estimated) [m]",
+               "force [N]", "<law>/gnc.csv#{accel_cmd_H_*_mps2,mass_est_kg} (|a| m)", force),
             xy("cmp_propellant", "Propellant used", "time [s]", "propellant [kg]",
                "<law>/truth.csv#time_s,propellant_kg", prop)]
 

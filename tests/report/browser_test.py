@@ -186,8 +186,21 @@ def check_figure_data(folder, data):
                         fail("%s: figure %s point %r is no run of campaign.json" % (folder, fig["id"], p))
                     checked += 1
             continue
+        if fname.startswith("<law>/") and "{" not in cols:
+            # A compare figure: one line per law, from that law's folder.
+            names = cols.split(",")
+            for line in fig["lines"]:
+                header, rows = csv_columns(os.path.join(folder, line["label"], fname[len("<law>/"):]))
+                xi, yi = header.index(names[0]), header.index(names[1])
+                have = {(r6(float(r[xi])), r6(float(r[yi]))) for r in rows}
+                for x, y in zip(line["x"], line["y"]):
+                    if (x, y) not in have:
+                        fail("%s: figure %s point (%r, %r) is no row of %s/%s" % (
+                            folder, fig["id"], x, y, line["label"], fname))
+                    checked += 1
+            continue
         if "{" in cols or "<" in fname or "*" in fname or " " in cols:
-            continue  # derived (norms, differences) or one file per law / run
+            continue  # derived (norms, differences) or one file per run
         names = cols.split(",")
         header, rows = csv_columns(os.path.join(folder, fname))
         for n in names:
