@@ -218,7 +218,7 @@
       cone.rotation.z = Math.PI / 2; // the cylinder's y axis onto -x
       cone.position.set(port[0] - c.range_m / 2, port[1], port[2]);
       target.add(cone);
-      var edges = new THREE.LineSegments(new THREE.EdgesGeometry(cone.geometry), new THREE.LineBasicMaterial({ color: 0x2ca02c }));
+      var edges = new THREE.LineSegments(new THREE.EdgesGeometry(cone.geometry, 30), new THREE.LineBasicMaterial({ color: 0x2ca02c }));
       edges.position.copy(cone.position); edges.rotation.copy(cone.rotation);
       target.add(edges);
     }
@@ -244,7 +244,9 @@
     var ui = document.createElement("div"); ui.className = "ui3d";
     ui.innerHTML = "<button type='button'>play</button> <input type='range' min='0' max='" + (v.t.length - 1) +
       "' value='" + (v.t.length - 1) + "'> <span class='t'></span> <label><input type='checkbox' checked> follow the chaser</label>" +
-      " <span class='hint'>drag: turn, wheel: zoom</span>";
+      " <span class='hint'>drag: turn, wheel: zoom</span><div class='hint'>grey: target, orange: its docking port and" +
+      " axis, green: the safety corridor; blue: chaser (red: its probe on body +x; body axes x red, y green, z blue)," +
+      " its trajectory in blue, waypoints black. Hill frame: V-bar to the right, R-bar (towards Earth) down.</div>";
     el.appendChild(ui);
     var slider = ui.querySelector("input[type=range]"), label = ui.querySelector(".t");
     var follow = ui.querySelector("input[type=checkbox]"), play = ui.querySelector("button");
@@ -255,7 +257,7 @@
       if (rpy[0]) target.rotation.set(rpy[0][k] * Math.PI / 180, rpy[1][k] * Math.PI / 180, rpy[2][k] * Math.PI / 180, "ZYX");
       var range = Math.sqrt(v.r[0][k] * v.r[0][k] + v.r[1][k] * v.r[1][k] + v.r[2][k] * v.r[2][k]);
       label.textContent = "t = " + fmtNum(v.t[k]) + " s, range " + fmtNum(range) + " m";
-      var s = Math.max(1, range / 60);  // keep the waypoints visible at any scale
+      var s = Math.max(0.3, range / 80);  // keep the waypoints visible at any scale
       hill.children.forEach(function (o) { if (o.userData.waypoint) o.scale.setScalar(s); });
       render();
     }
