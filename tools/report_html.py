@@ -213,9 +213,7 @@ def hist(fid, title, xlabel, src, values_by_label, bins=30, marks=None):
     allv = [v for vals in values_by_label.values() for v in vals]
     if not allv:
         return None
-    lo, hi = min(allv), max(allv)
-    for m in marks or []:
-        lo, hi = min(lo, m[1]), max(hi, m[1])
+    lo, hi = min(allv), max(allv)  # the bins span the data; the marks widen the view only
     if hi - lo < 1e-12:
         lo, hi = lo - 0.5, hi + 0.5
     w = (hi - lo) / bins
