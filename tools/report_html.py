@@ -184,7 +184,7 @@ def bucket_max(values, step):
     values = np.asarray(values, dtype=float)
     idx = indices(len(values), step)
     starts = np.arange(0, len(values), step)
-    m = np.maximum.reduceat(values, starts) if len(values) else values
+    m = np.fmax.reduceat(values, starts) if len(values) else values  # NaN (no value) skipped
     out = [num(v) for v in m]
     if len(out) < len(idx):
         out.append(num(values[-1]))
@@ -351,17 +351,30 @@ def run_figures(folder, summary):
         if all(abs(est["time_s"][i] - T["time_s"][i]) < 1e-6 for i in (0, m - 1)):
             epos = norm3(*[est["r_est_H_%s_m" % a][:m] - T["r_CT_H_%s_m" % a][:m] for a in "xyz"])
             evel = norm3(*[est["v_est_H_%s_mps" % a][:m] - T["v_CT_H_%s_mps" % a][:m] for a in "xyz"])
+            if nav is not None and "valid" in nav:
+                # No estimate yet (the filters start after the first step).
+                invalid = np.asarray(nav["valid"][:m]) == 0
+                epos = np.where(invalid, np.nan, epos)
+                evel = np.where(invalid, np.nan, evel)
             st = stride_of(m)
             tn = pick(T["time_s"][:m], st)
-            ser = [{"label": "|position error| [m]", "values": pick(epos, st)}]
+            ser = [{"label": "|position error| [m]", "values": bucket_max(epos, st)}]
             if nav is not None and "sigma_r_H_x_m" in nav:
                 s3 = 3 * norm3(*[nav["sigma_r_H_%s_m" % a][:m] for a in "xyz"])
-                ser.append({"label": "3-sigma [m]", "values": pick(s3, st)})
-            figs.append(ts("nav_pos", "Navigation error: position (%s minus truth.csv)" % name, "m",
+                ser.append({"label": "3-sigma [m]", "values": bucket_max(s3, st)})
+            figs.append(ts("nav_pos", "Navigation error: position (%s minus truth.csv; largest in each plotted interval)" % name, "m",
                            "%s#r_est_H_{x,y,z}_m - truth.csv#r_CT_H_{x,y,z}_m" % name, tn, ser, log=True))
+            if nav is not None and "q_HB_est_w" in nav:
+                dot = np.abs(sum(nav["q_HB_est_%s" % c][:m] * T["q_HB_%s" % c][:m] for c in "wxyz"))
+                eatt = np.degrees(2.0 * np.arccos(np.clip(dot, 0.0, 1.0)))
+                if "valid" in nav:
+                    eatt = np.where(np.asarray(nav["valid"][:m]) == 0, np.nan, eatt)
+                figs.append(ts("nav_att", "Navigation error: attitude (nav.csv minus truth.csv)", "deg",
+                               "nav.csv#q_HB_est_{w,x,y,z} - truth.csv#q_HB_{w,x,y,z} (angle)", tn,
+                               [{"label": "attitude error [deg]", "values": bucket_max(eatt, st)}], log=True))
             figs.append(ts("nav_vel", "Navigation error: velocity (%s minus truth.csv)" % name, "m/s",
                            "%s#v_est_H_{x,y,z}_mps - truth.csv#v_CT_H_{x,y,z}_mps" % name, tn,
-                           [{"label": "|velocity error| [m/s]", "values": pick(evel, st)}], log=True))
+                           [{"label": "|velocity error| [m/s]", "values": bucket_max(evel, st)}], log=True))
     if gnc is not None and gnc["_n"] and "accel_cmd_H_x_mps2" in gnc:
         sg = stride_of(gnc["_n"])
         figs.append(ts("guidance", "Guidance acceleration command", "mm/s^2",
@@ -447,7 +460,8 @@ def phases_table(d, base=()):
         rows.append("<tr>%s</tr>" % "".join("<td>%s</td>" % c for c in cells))
     nav = []
     for key, label in (("at_s3", "end of the S3 hold"), ("at_contact", "at contact")):
-        if d.get(*base, "navigation", key) is not None:
+        # samples 0: the run never got there (no S3 hold, no contact).
+        if d.get(*base, "navigation", key) is not None and d.get(*base, "navigation", key, "samples") != 0:
             nav.append("<tr><td>%s</td><td colspan=4></td>%s</tr>" % (
                 label, "".join("<td>%s</td>" % d.val(*base, "navigation", key, k) for k, _ in NAV_KEYS)))
     return "<table>%s%s%s</table>" % (head, "".join(rows), "".join(nav))
