@@ -316,11 +316,13 @@ def run_figures(folder, summary):
         s2 = stride_of(len(near))
         sel = near[::s2]
         fx = [num(T["r_CT_H_x_m"][i]) for i in sel]
-        figs.append(xy("traj_final", "Final approach (|x| < 600 m): R-bar and H-bar offsets",
-                       "V-bar x [m]", "offset [m]", "truth.csv#r_CT_H_x_m,r_CT_H_z_m,r_CT_H_y_m",
-                       [{"label": "R-bar z", "x": fx, "y": [num(T["r_CT_H_z_m"][i]) for i in sel]},
-                        {"label": "H-bar y", "x": fx, "y": [num(T["r_CT_H_y_m"][i]) for i in sel]}],
+        figs.append(xy("traj_final_z", "Final approach (|x| < 600 m): R-bar offset", "V-bar x [m]",
+                       "R-bar z [m] (towards Earth, down)", "truth.csv#r_CT_H_x_m,r_CT_H_z_m",
+                       [{"label": "R-bar z", "x": fx, "y": [num(T["r_CT_H_z_m"][i]) for i in sel]}],
                        invert_y=True))
+        figs.append(xy("traj_final_y", "Final approach (|x| < 600 m): H-bar offset", "V-bar x [m]",
+                       "H-bar y [m]", "truth.csv#r_CT_H_x_m,r_CT_H_y_m",
+                       [{"label": "H-bar y", "x": fx, "y": [num(T["r_CT_H_y_m"][i]) for i in sel]}]))
     rng = norm3(T["r_CT_H_x_m"], T["r_CT_H_y_m"], T["r_CT_H_z_m"])
     figs.append(ts("range", "Range to the target", "m", "truth.csv#r_CT_H_{x,y,z}_m (norm)", t,
                    [{"label": "range [m]", "values": pick(rng, step)}], log=True))
