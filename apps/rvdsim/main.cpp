@@ -144,6 +144,13 @@ int make_plots(const std::string& dir) {
   return 0;
 }
 
+// report.html of a run, compare or campaign folder (tools/report_html.py,
+// docs/report.md), after the plots: --no-plot skips both, --no-report only
+// the report. A failure is exit code 3 like theirs.
+int make_report(const std::string& dir, const char* what) {
+  return run_tool("report_html.py", {dir}, what);
+}
+
 // Runs a command's body and maps its errors to the exit codes (README):
 // 2 for a configuration error, 4 for an output that could not be written,
 // 128 + N for signal N, 1 for any other, each as one line on stderr.
@@ -203,13 +210,15 @@ int main(int argc, char** argv) {
   std::string output_dir;
   std::vector<std::string> overrides;
   bool no_plot = false;
+  bool no_report = false;
   CLI::App* run = app.add_subcommand("run", "run one mission in one process");
   run->add_option("scenario", scenario_file, "scenario YAML file")->required();
   run->add_option("-o,--output", output_dir, "run folder (default out/<scenario name>)");
   run->add_option("--set", overrides, "override a scenario key: path.to.key=value")
       ->take_all()
       ->allow_extra_args(false);
-  run->add_flag("--no-plot", no_plot, "do not make the plots");
+  run->add_flag("--no-plot", no_plot, "do not make the plots (nor report.html)");
+  run->add_flag("--no-report", no_report, "do not make report.html (tools/report_html.py)");
   std::string link_mode = "inproc";
   run->add_option("--link", link_mode,
                   "inproc: flight software in this process; tcp: in a second thread over a "
@@ -258,7 +267,9 @@ int main(int argc, char** argv) {
   compare->add_option("--set", overrides, "override a scenario key: path.to.key=value")
       ->take_all()
       ->allow_extra_args(false);
-  compare->add_flag("--no-plot", no_plot, "do not make the comparison plots");
+  compare->add_flag("--no-plot", no_plot, "do not make the comparison plots (nor report.html)");
+  compare->add_flag("--no-report", no_report,
+                    "do not make report.html in the law folders (tools/report_html.py)");
 
   // ---- rvdsim mc: Monte Carlo campaigns (docs/montecarlo.md).
   struct McArgs {
@@ -271,6 +282,7 @@ int main(int argc, char** argv) {
     std::string range;
     bool quiet = false;
     bool no_plot = false;
+    bool no_report = false;
   } mc_args;
   CLI::App* mc = app.add_subcommand("mc", "run a Monte Carlo campaign (docs/montecarlo.md)");
   mc->add_option("campaign", mc_args.campaign, "campaign YAML file")->required();
@@ -291,7 +303,10 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   mc->add_flag("--quiet", mc_args.quiet, "no progress line");
   mc->add_flag("--no-plot", mc_args.no_plot,
-               "do not make propellant.png and contact.png (tools/plot_campaign.py)");
+               "do not make propellant.png and contact.png (tools/plot_campaign.py), nor "
+               "report.html");
+  mc->add_flag("--no-report", mc_args.no_report,
+               "do not make the campaign's report.html (tools/report_html.py)");
 
   if (const auto code = parse_command_line(app, argc, argv)) return *code;
   rvd::install_interrupt_handlers();
@@ -334,7 +349,16 @@ int main(int argc, char** argv) {
       if (no_plot) return 0;
       std::vector<std::string> args = {output_dir};
       args.insert(args.end(), names.begin(), names.end());
-      return run_tool("plot_compare.py", args, "the tables are complete");
+      if (const int rc = run_tool("plot_compare.py", args, "the tables are complete")) return rc;
+      if (no_report) return 0;
+      // Each law folder's report. The comparison's own (tools/report_html.py
+      // on the folder) waits until the compare folder's clearing knows
+      // report.html as one of its outputs (kCompareFiles, src/mission/).
+      for (const std::string& law : names) {
+        const int rc = make_report(output_dir + "/" + law, "the tables and plots are complete");
+        if (rc != 0) return rc;
+      }
+      return 0;
     });
   }
 
@@ -379,7 +403,11 @@ int main(int argc, char** argv) {
           static_cast<long long>(out.failed), out.wall_time_s, out.mean_run_wall_time_s, o.jobs);
       std::printf("  campaign folder   %s (campaign.json, report.md)\n", o.output_dir.c_str());
       if (mc_args.no_plot) return 0;
-      return run_tool("plot_campaign.py", {o.output_dir}, "the campaign folder is complete");
+      if (const int rc =
+              run_tool("plot_campaign.py", {o.output_dir}, "the campaign folder is complete")) {
+        return rc;
+      }
+      return mc_args.no_report ? 0 : make_report(o.output_dir, "the campaign folder is complete");
     });
   }
 
@@ -396,6 +424,9 @@ int main(int argc, char** argv) {
                                         ? rvd::run_mission_loopback(scenario, options, link)
                                         : rvd::run_mission(scenario, options);
       int rc = no_plot ? 0 : make_plots(output_dir);
+      if (rc == 0 && !no_plot && !no_report) {
+        rc = make_report(output_dir, "the run folder is complete otherwise");
+      }
       print_summary("run", result, output_dir);
       return rc;
     }

@@ -103,18 +103,18 @@ echo mine >"$dir/reuse/notes.txt"
 [ -s "$dir/reuse/summary.json" ] || fail "refused folder: summary.json removed"
 
 # 5. A path with quotes and a shell command in it: a folder of that name,
-#    the plotting tools get it as one argument, and no command runs. (Tools
+#    the plotting tools and the report get it as one argument, and no command runs. (Tools
 #    that only record their argument: matplotlib is tested by
 #    cli.short_run_with_plots.)
 mkdir -p "$dir/inject" "$dir/tools"
-for t in plot_run.py plot_sensors.py plot_nav.py; do
+for t in plot_run.py plot_sensors.py plot_nav.py report_html.py; do
   printf 'import os, sys\nopen(os.path.join(sys.argv[1], "%s.ran"), "w").write(sys.argv[1])\n' "$t" \
     >"$dir/tools/$t"
 done
 (cd "$dir/inject" && RVDSIM_TOOLS_DIR="$dir/tools" "$rvdsim" run "$nominal" -o "x';touch PWNED;'" \
   --set sim.duration_s=2 >/dev/null) || fail "apostrophe path: exit $?"
 [ ! -e "$dir/inject/PWNED" ] || fail "the path ran a shell command"
-for t in plot_run.py plot_sensors.py plot_nav.py; do
+for t in plot_run.py plot_sensors.py plot_nav.py report_html.py; do
   [ "$(cat "$dir/inject/x';touch PWNED;'/$t.ran")" = "x';touch PWNED;'" ] ||
     fail "apostrophe path: $t did not get the path"
 done
