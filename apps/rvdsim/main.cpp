@@ -268,8 +268,9 @@ int main(int argc, char** argv) {
       ->take_all()
       ->allow_extra_args(false);
   compare->add_flag("--no-plot", no_plot, "do not make the comparison plots (nor report.html)");
-  compare->add_flag("--no-report", no_report,
-                    "do not make report.html in the law folders (tools/report_html.py)");
+  compare->add_flag(
+      "--no-report", no_report,
+      "do not make report.html in the compare and law folders (tools/report_html.py)");
 
   // ---- rvdsim mc: Monte Carlo campaigns (docs/montecarlo.md).
   struct McArgs {
@@ -351,14 +352,8 @@ int main(int argc, char** argv) {
       args.insert(args.end(), names.begin(), names.end());
       if (const int rc = run_tool("plot_compare.py", args, "the tables are complete")) return rc;
       if (no_report) return 0;
-      // Each law folder's report. The comparison's own (tools/report_html.py
-      // on the folder) waits until the compare folder's clearing knows
-      // report.html as one of its outputs (kCompareFiles, src/mission/).
-      for (const std::string& law : names) {
-        const int rc = make_report(output_dir + "/" + law, "the tables and plots are complete");
-        if (rc != 0) return rc;
-      }
-      return 0;
+      // The comparison's report.html and each law folder's.
+      return make_report(output_dir, "the tables and plots are complete");
     });
   }
 

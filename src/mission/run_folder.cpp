@@ -21,8 +21,8 @@ constexpr std::array<std::string_view, 9> kRunFiles = {
     // folder they wrote can be reused.
     "timing.json", "report.html"};
 
-constexpr std::array<std::string_view, 3> kCompareFiles = {"compare.md", "compare.csv",
-                                                           "compare.json"};
+constexpr std::array<std::string_view, 4> kCompareFiles = {"compare.md", "compare.csv",
+                                                           "compare.json", "report.html"};
 
 bool ends_with(std::string_view s, std::string_view tail) {
   return s.size() >= tail.size() && s.substr(s.size() - tail.size()) == tail;

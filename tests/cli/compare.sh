@@ -1,6 +1,6 @@
 #!/bin/sh
 # rvdsim compare on a short run: one run folder per law, the tables and the
-# plots, the per-phase columns of compare.csv; a final-approach law goes on
+# plots and report.html, the per-phase columns of compare.csv; a final-approach law goes on
 # the docking leg only; an unknown law is a configuration error (exit 2).
 set -eu
 rvdsim=$1
@@ -12,7 +12,8 @@ trap 'rm -rf "$out"' EXIT
 RVDSIM_TOOLS_DIR="$root/tools" "$rvdsim" compare "$root/config/nominal.yaml" --laws lqr,modified_zemzev \
   --errors off -o "$out/c" --set sim.duration_s=200 >"$out/log.txt"
 for f in compare.md compare.csv compare.json compare_trajectory.png compare_approach.png compare_force.png \
-         compare_propellant.png lqr/summary.json modified_zemzev/summary.json; do
+         compare_propellant.png lqr/summary.json modified_zemzev/summary.json report.html \
+         lqr/report.html modified_zemzev/report.html; do
   test -s "$out/c/$f" || { echo "missing $f"; exit 1; }
 done
 grep -q '^lqr,0,timeout,' "$out/c/compare.csv" || { cat "$out/c/compare.csv"; exit 1; }
@@ -44,6 +45,7 @@ grep -q "unknown law 'nope'" "$out/err.txt"
   --set sim.duration_s=20 >/dev/null
 test ! -e "$out/c/modified_zemzev" || { echo "the old law folder stayed"; exit 1; }
 test ! -e "$out/c/compare_force.png" || { echo "the old plot stayed"; exit 1; }
+test ! -e "$out/c/report.html" || { echo "the old report stayed"; exit 1; }
 echo mine >"$out/c/notes.txt"
 set +e
 "$rvdsim" compare "$root/config/nominal.yaml" --laws lqr --no-plot -o "$out/c" 2>"$out/err2.txt"
