@@ -18,18 +18,21 @@ root=$(dirname "$here")
 
 case "${1:-}" in
 make)
-  build=$2 out=$3
+  mkdir -p "$3"
+  build=$(cd "$2" && pwd) out=$(cd "$3" && pwd)
   rvdsim=$build/rvdsim rvdgnc=$build/rvdgnc
-  mkdir -p "$out"
-  "$rvdsim" run "$root/config/nominal.yaml" --no-plot -o "$out/nominal" >/dev/null
-  "$rvdsim" run "$root/config/nominal.yaml" --no-plot -o "$out/cw" \
+  # The scenario paths are recorded in the run folders: the same relative
+  # paths from every checkout.
+  cd "$root"
+  "$rvdsim" run "config/nominal.yaml" --no-plot -o "$out/nominal" >/dev/null
+  "$rvdsim" run "config/nominal.yaml" --no-plot -o "$out/cw" \
     --set sim.truth=cw --set gnc.guidance_frame=rectilinear >/dev/null
-  "$rvdsim" run "$root/config/rbar_flyaround.yaml" --no-plot -o "$out/rbar" >/dev/null
-  "$rvdsim" compare "$root/config/nominal.yaml" --no-plot -o "$out/compare" >/dev/null
-  "$rvdsim" mc "$root/config/montecarlo.yaml" --runs 20 -j 2 --quiet --no-plot -o "$out/mc" >/dev/null
-  "$rvdsim" run "$root/config/nominal.yaml" --no-plot -o "$out/tcp" --link tcp >/dev/null
+  "$rvdsim" run "config/rbar_flyaround.yaml" --no-plot -o "$out/rbar" >/dev/null
+  "$rvdsim" compare "config/nominal.yaml" --no-plot -o "$out/compare" >/dev/null
+  "$rvdsim" mc "config/montecarlo.yaml" --runs 20 -j 2 --quiet --no-plot -o "$out/mc" >/dev/null
+  "$rvdsim" run "config/nominal.yaml" --no-plot -o "$out/tcp" --link tcp >/dev/null
   # Two processes: the simulator serves on a free port, rvdgnc connects.
-  "$rvdsim" serve "$root/config/nominal.yaml" -o "$out/two" --port 0 --timeout 10 \
+  "$rvdsim" serve "config/nominal.yaml" -o "$out/two" --port 0 --timeout 10 \
     >"$out/serve.out" 2>&1 &
   serve_pid=$!
   port=
@@ -39,7 +42,7 @@ make)
     sleep 0.1
   done
   [ -n "$port" ] || { echo "serve did not start"; cat "$out/serve.out"; exit 1; }
-  "$rvdgnc" --connect "127.0.0.1:$port" "$root/config/nominal.yaml" -o "$out/two" --timeout 10 >/dev/null
+  "$rvdgnc" --connect "127.0.0.1:$port" "config/nominal.yaml" -o "$out/two" --timeout 10 >/dev/null
   wait "$serve_pid"
   rm -f "$out/serve.out"
   echo "made $out"
