@@ -30,10 +30,18 @@ find_package(GeographicLib REQUIRED)
 
 # One static library per folder under src/. The dependency rule is the
 # architecture: gnc and sim depend on link and common, never on each other.
+# The build holds it: each library's include directory holds its own folder
+# only (build/include/rvd_gnc/gnc -> src/gnc), so "gnc/..." resolves for the
+# library itself and for what links it, and an include across the rule (a
+# "sim/..." in gnc) does not compile. What a library may include comes with
+# what it links.
 function(rvdsim_library name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(rvd_${name} STATIC ${sources})
-  target_include_directories(rvd_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/include/rvd_${name})
+  file(MAKE_DIRECTORY ${include_dir})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/${name} ${include_dir}/${name} SYMBOLIC)
+  target_include_directories(rvd_${name} PUBLIC ${include_dir})
 endfunction()
 
 rvdsim_library(common)

@@ -30,7 +30,8 @@ function(rvdsim_test_suite name)
     PROPERTIES TIMEOUT 600 ENVIRONMENT TMPDIR=${RVDSIM_TEST_TMPDIR})
 endfunction()
 
-rvdsim_test_suite(common rvd_common)
+# test_cw.cpp checks the CW closed form against the truth integrator (sim).
+rvdsim_test_suite(common rvd_common rvd_sim)
 rvdsim_test_suite(link rvd_link)
 rvdsim_test_suite(sim rvd_sim)
 rvdsim_test_suite(gnc rvd_gnc)
