@@ -9,27 +9,6 @@
 namespace rvd {
 namespace {
 
-RangeBearingValues rb(double r, double az, double el) {
-  return {r, az, el};
-}
-AttitudeAngles eu(double roll, double pitch, double yaw) {
-  return {roll, pitch, yaw};
-}
-
-void check_nonneg(double v, const std::string& what) {
-  if (!(v >= 0.0) || !std::isfinite(v)) throw RuntimeError("camera." + what + " must be >= 0");
-}
-void check(const RangeBearingValues& v, const std::string& what) {
-  check_nonneg(v.range_m, what + ".range_m");
-  check_nonneg(v.azimuth_rad, what + ".azimuth_rad");
-  check_nonneg(v.elevation_rad, what + ".elevation_rad");
-}
-void check(const AttitudeAngles& v, const std::string& what) {
-  check_nonneg(v.roll_rad, what + ".roll_rad");
-  check_nonneg(v.pitch_rad, what + ".pitch_rad");
-  check_nonneg(v.yaw_rad, what + ".yaw_rad");
-}
-
 AttitudeAngles linear_angles(double R, double r0, double r1, const AttitudeAngles& a,
                              const AttitudeAngles& b) {
   return {linear_in_range(R, r0, r1, a.roll_rad, b.roll_rad),
@@ -52,51 +31,6 @@ RangeBearingValues camera_position_bias_sigma(const CameraParams& p, double R) {
 }
 
 }  // namespace
-
-CameraParams suggested_camera_params(double base_step_s) {
-  CameraParams p;
-  p.timing = make_sensor_timing(base_step_s, 1.0, 0.0, 0.5);
-  p.position_BG_m = Vec3::Zero();  // on the docking-port axis
-  p.min_range_m = 0.5;
-  p.max_position_range_m = 300.0;
-  p.max_attitude_range_m = 30.0;
-  p.fov_half_angle_rad = 20.0 * kDegToRad;
-  const double d = kDegToRad;
-  p.position_bias_sigma_at_min_range = rb(0.0025, 0.005 * d, 0.005 * d);
-  p.position_bias_sigma_at_max_range = rb(1.5, 0.02 * d, 0.02 * d);
-  p.position_noise_sigma_at_min_range = rb(0.005, 0.01 * d, 0.01 * d);
-  p.position_noise_sigma_at_max_range = rb(3.0, 0.05 * d, 0.05 * d);
-  p.attitude_bias_sigma_at_min_range = eu(0.02 * d, 0.02 * d, 0.02 * d);
-  p.attitude_bias_sigma_at_max_range = eu(0.5 * d, 0.5 * d, 0.5 * d);
-  p.attitude_noise_sigma_at_min_range = eu(0.05 * d, 0.05 * d, 0.05 * d);
-  p.attitude_noise_sigma_at_max_range = eu(1.0 * d, 1.0 * d, 1.0 * d);
-  return p;
-}
-
-void validate(const CameraParams& p) {
-  validate_sensor_timing(p.timing);
-  if (std::abs(p.q_CB.norm() - 1.0) > 1e-9)
-    throw RuntimeError("camera.q_CB must be a unit quaternion");
-  if (!(p.min_range_m > 0.0)) throw RuntimeError("camera.min_range_m must be > 0");
-  if (!(p.max_attitude_range_m > p.min_range_m)) {
-    throw RuntimeError("camera.max_attitude_range_m must be > min_range_m");
-  }
-  if (!(p.max_position_range_m >= p.max_attitude_range_m) ||
-      !std::isfinite(p.max_position_range_m)) {
-    throw RuntimeError("camera.max_position_range_m must be finite and >= max_attitude_range_m");
-  }
-  if (!(p.fov_half_angle_rad > 0.0) || !(p.fov_half_angle_rad <= kPi)) {
-    throw RuntimeError("camera.fov_half_angle must be in (0, 180] deg");
-  }
-  check(p.position_bias_sigma_at_min_range, "position_bias_sigma_at_min_range");
-  check(p.position_bias_sigma_at_max_range, "position_bias_sigma_at_max_range");
-  check(p.position_noise_sigma_at_min_range, "position_noise_sigma_at_min_range");
-  check(p.position_noise_sigma_at_max_range, "position_noise_sigma_at_max_range");
-  check(p.attitude_bias_sigma_at_min_range, "attitude_bias_sigma_at_min_range");
-  check(p.attitude_bias_sigma_at_max_range, "attitude_bias_sigma_at_max_range");
-  check(p.attitude_noise_sigma_at_min_range, "attitude_noise_sigma_at_min_range");
-  check(p.attitude_noise_sigma_at_max_range, "attitude_noise_sigma_at_max_range");
-}
 
 CameraState camera_init(const CameraParams& p, Rng& rng) {
   validate(p);

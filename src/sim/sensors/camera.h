@@ -25,41 +25,13 @@
 #pragma once
 
 #include "common/rng.h"
+#include "common/sensor_params.h"
 #include "common/types.h"
 #include "link/sensor_messages.h"
 #include "sim/sensors/common.h"
 #include "sim/sensors/range_bearing.h"
 
 namespace rvd {
-
-struct AttitudeAngles {
-  double roll_rad = 0.0;
-  double pitch_rad = 0.0;
-  double yaw_rad = 0.0;
-};
-
-struct CameraParams {
-  SensorTiming timing{0.01, 100, 0, 50};  // 1 Hz, 500 ms delay (thesis §4.1)
-  Vec3 position_BG_m = Vec3::Zero();      // camera location, body-geometric frame
-  Quat q_CB = Quat::Identity();           // mounting: body -> camera
-  double min_range_m = 0.5;
-  double max_position_range_m = 300.0;  // line of sight up to here ("hundreds of metres")
-  double max_attitude_range_m = 30.0;   // attitude up to here ("tens of metres")
-  double fov_half_angle_rad = 20.0 * kDegToRad;
-  // Line-of-sight errors, linear in range from min_range to max_position_range.
-  RangeBearingValues position_bias_sigma_at_min_range;
-  RangeBearingValues position_bias_sigma_at_max_range;
-  RangeBearingValues position_noise_sigma_at_min_range;
-  RangeBearingValues position_noise_sigma_at_max_range;
-  // Attitude errors, linear in range from min_range to max_attitude_range.
-  AttitudeAngles attitude_bias_sigma_at_min_range;
-  AttitudeAngles attitude_bias_sigma_at_max_range;
-  AttitudeAngles attitude_noise_sigma_at_min_range;
-  AttitudeAngles attitude_noise_sigma_at_max_range;
-  // Bias-step fault.
-  RangeBearingValues position_bias_step;
-  AttitudeAngles attitude_bias_step;
-};
 
 struct CameraState {
   Vec3 position_bias_unit = Vec3::Zero();  // standard normals: range, azimuth, elevation
@@ -71,11 +43,6 @@ struct CameraTruth {
   Vec3 r_com_BG_m = Vec3::Zero();  // chaser centre of mass, body-geometric frame
   Quat q_BT = Quat::Identity();    // target body -> chaser body
 };
-
-// Suggested nominal values (docs/sensors.md says why).
-CameraParams suggested_camera_params(double base_step_s);
-
-void validate(const CameraParams& p);
 
 // Draws the bias directions (6 normals).
 CameraState camera_init(const CameraParams& p, Rng& rng);

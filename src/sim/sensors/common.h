@@ -31,50 +31,16 @@
 #include <limits>
 
 #include "common/error.h"
+#include "common/sensor_params.h"
 #include "common/types.h"
 #include "link/frames.h"
 #include "sim/sensors/delay.h"
 
 namespace rvd {
 
-inline constexpr Ticks kNeverTick = std::numeric_limits<Ticks>::max();
-
-// Measurement schedule of one sensor, in base ticks: a measurement is due at
-// every tick with (tick - phase_ticks) % period_ticks == 0, and becomes
-// visible delay_ticks later.
-struct SensorTiming {
-  double base_step_s = 0.01;  // the simulator's base step
-  Ticks period_ticks = 1;     // >= 1
-  Ticks phase_ticks = 0;      // in [0, period_ticks)
-  Ticks delay_ticks = 0;      // >= 0
-  double period_s() const { return base_step_s * static_cast<double>(period_ticks); }
-};
-
-// From a rate and times in seconds. Each of 1/rate, phase and delay must be a
-// whole number of base steps (to 1e-9 relative): sensor rates are divisors
-// of the base rate, so nothing is rounded silently. RuntimeError otherwise.
-SensorTiming make_sensor_timing(double base_step_s, double rate_hz, double phase_s, double delay_s);
-
-// RuntimeError naming the bad field.
-void validate_sensor_timing(const SensorTiming& t);
-
 inline bool measurement_due(const SensorTiming& t, Ticks tick) {
   return tick >= t.phase_ticks && (tick - t.phase_ticks) % t.period_ticks == 0;
 }
-
-// Fault switches, settable at any time.
-//  - dropout: every fresh measurement goes out as status NOP with empty
-//    fields; the counter still runs (the sensor reports it is not operative).
-//  - freeze: fresh measurements are discarded, so the output stops changing
-//    and its counter stops (the §3.3.5 stale-output case); what is already
-//    in the delay line still comes out. Unfrozen, the counter resumes at +1.
-//  - bias_step_from_tick: measurements taken at or after this tick carry the
-//    model's bias-step error (its size is a model parameter).
-struct SensorFaults {
-  bool dropout = false;
-  bool freeze = false;
-  Ticks bias_step_from_tick = kNeverTick;
-};
 
 template <class Message>
 class SensorScheduler {
@@ -159,19 +125,6 @@ inline double gauss_markov_next(const GaussMarkovStep& s, double b, double unit_
   return s.phi * b + s.noise * unit_normal;
 }
 
-// Digital output of a sensor channel: a signed word of `bits` bits spanning
-// +-full_scale (thesis Eq. 3.83-3.86, ERRATA: the word length is a
-// parameter). bits = 0 means no quantisation; full_scale = +inf means no
-// saturation (only with bits = 0).
-struct AdcParams {
-  double full_scale = std::numeric_limits<double>::infinity();
-  int bits = 0;
-};
-// RuntimeError unless full_scale > 0, bits == 0 or 2 <= bits <= 53, and
-// full_scale finite when bits > 0. `what` names the parameter in messages.
-void validate_adc(const AdcParams& adc, const char* what);
-// LSB = full_scale / 2^(bits - 1).
-double adc_lsb(const AdcParams& adc);
 // Saturation at +-full_scale, then rounding to the nearest code, the codes
 // being the two's-complement range [-2^(bits-1), 2^(bits-1) - 1] (so the
 // largest positive output is full_scale - LSB).
@@ -203,9 +156,5 @@ inline double adc_convert(const AdcConverter& c, double x) {
 // are the errors, decreasing linearly"); clamped to the end values outside.
 double linear_in_range(double range_m, double min_range_m, double max_range_m, double at_min,
                        double at_max);
-
-// The rotation of rotation vector theta (axis * angle), exactly, as the
-// quaternion of an active rotation.
-Quat rotation_quat(const Vec3& theta);
 
 }  // namespace rvd

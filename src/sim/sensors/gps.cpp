@@ -4,22 +4,6 @@
 
 namespace rvd {
 
-GpsParams suggested_gps_params(double base_step_s) {
-  GpsParams p;
-  p.timing = make_sensor_timing(base_step_s, 1.0, 0.0, 1.0);
-  p.position_sigma_m = 5.0;
-  p.velocity_sigma_mps = 0.05;
-  p.time_sigma_s = 1e-7;
-  return p;
-}
-
-void validate(const GpsParams& p) {
-  validate_sensor_timing(p.timing);
-  if (!(p.position_sigma_m >= 0.0)) throw RuntimeError("gps: position_sigma_m must be >= 0");
-  if (!(p.velocity_sigma_mps >= 0.0)) throw RuntimeError("gps: velocity_sigma_mps must be >= 0");
-  if (!(p.time_sigma_s >= 0.0)) throw RuntimeError("gps: time_sigma_s must be >= 0");
-}
-
 GpsMessage gps_measure(const GpsParams& p, const GpsTruth& truth, bool bias_step_active, Rng& rng) {
   // Seven deviates every time, whatever is switched on.
   Vec3 n_r, n_v;

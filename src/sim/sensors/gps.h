@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "common/rng.h"
+#include "common/sensor_params.h"
 #include "common/time.h"
 #include "common/types.h"
 #include "link/sensor_messages.h"
@@ -20,17 +21,6 @@ namespace rvd {
 
 inline constexpr double kSecondsPerGpsWeek = 604800.0;
 
-struct GpsParams {
-  SensorTiming timing{0.01, 100, 0, 0};  // 1 Hz (thesis §4.1); delay: see docs/sensors.md
-  double position_sigma_m = 0.0;         // white, per ECEF axis (Eq. 3.68)
-  double velocity_sigma_mps = 0.0;       // white, per ECEF axis (Eq. 3.70)
-  double time_sigma_s = 0.0;             // white, on the time of week (Eq. 3.71)
-  // Bias-step fault (SensorFaults::bias_step_from_tick).
-  Vec3 position_bias_step_m = Vec3::Zero();
-  Vec3 velocity_bias_step_mps = Vec3::Zero();
-  double time_bias_step_s = 0.0;
-};
-
 struct GpsTruth {
   Vec3 r_N_m = Vec3::Zero();             // spacecraft position, ECI
   Vec3 v_N_mps = Vec3::Zero();           // spacecraft velocity, ECI
@@ -38,12 +28,6 @@ struct GpsTruth {
   Vec3 omega_EN_N_rad_s = Vec3::Zero();  // Earth's rotation rate vector, ECI axes
   GpsWeekTime time;                      // true GPS time of the measurement (common/time.h)
 };
-
-// Suggested nominal values (docs/sensors.md says why).
-GpsParams suggested_gps_params(double base_step_s);
-
-// RuntimeError naming the bad field.
-void validate(const GpsParams& p);
 
 // One measurement: r_E = dcm_EN r_N + e_r, v_E = dcm_EN (v_N - omega x r_N) + e_v,
 // time of week + e_t, carried into the previous / next week when the error

@@ -6,24 +6,6 @@
 namespace rvd {
 namespace {
 
-constexpr double kDegPerHour = kDegToRad / 3600.0;   // rad/s
-constexpr double kMicroG = 1e-6 * kStandardGravity;  // m/s^2
-
-void validate_triad(const InertialTriadParams& t, const std::string& name) {
-  auto nonneg = [&](double v, const char* field) {
-    if (!(v >= 0.0) || !std::isfinite(v)) throw RuntimeError(name + "." + field + " must be >= 0");
-  };
-  nonneg(t.bias_sigma, "bias_sigma");
-  nonneg(t.scale_factor_sigma_ppm, "scale_factor_sigma_ppm");
-  nonneg(t.axis_misalignment_sigma_rad, "axis_misalignment_sigma_rad");
-  nonneg(t.bias_instability_sigma, "bias_instability_sigma");
-  nonneg(t.random_walk, "random_walk");
-  if (!(t.bias_instability_tau_s > 0.0)) {
-    throw RuntimeError(name + ".bias_instability_tau_s must be > 0");
-  }
-  validate_adc(t.adc, (name + ".adc").c_str());
-}
-
 void init_triad(const InertialTriadParams& p, InertialTriadState& s, Rng& rng) {
   for (int i = 0; i < 3; ++i) s.bias[i] = p.bias_sigma * rng.normal();
   for (int i = 0; i < 3; ++i) s.scale_factor[i] = 1e-6 * p.scale_factor_sigma_ppm * rng.normal();
@@ -67,39 +49,6 @@ Vec3 triad_output(const InertialTriadParams& p, const InertialTriadModel& model,
 }
 
 }  // namespace
-
-ImuParams suggested_imu_params(double base_step_s) {
-  ImuParams p;
-  p.timing = make_sensor_timing(base_step_s, 100.0, 0.0, 0.01);
-  p.position_BG_m = Vec3(-1.5, 0.2, 0.3);
-  p.box_misalignment_sigma_rad = 0.5e-3;
-  InertialTriadParams& g = p.gyro;
-  g.bias_sigma = 1.0 * kDegPerHour;
-  g.scale_factor_sigma_ppm = 100.0;
-  g.axis_misalignment_sigma_rad = 0.1e-3;
-  g.bias_instability_sigma = 0.3 * kDegPerHour;
-  g.bias_instability_tau_s = 300.0;
-  g.random_walk = 0.07 * kDegToRad / 60.0;  // 0.07 deg/sqrt(h)
-  g.adc = AdcParams{20.0 * kDegToRad, 24};
-  InertialTriadParams& a = p.accel;
-  a.bias_sigma = 10.0 * kMicroG;
-  a.scale_factor_sigma_ppm = 100.0;
-  a.axis_misalignment_sigma_rad = 0.1e-3;
-  a.bias_instability_sigma = 5.0 * kMicroG;
-  a.bias_instability_tau_s = 300.0;
-  a.random_walk = 2e-5;  // m/s/sqrt(s), ~2 ug/sqrt(Hz)
-  a.adc = AdcParams{1.0, 24};
-  return p;
-}
-
-void validate(const ImuParams& p) {
-  validate_sensor_timing(p.timing);
-  if (!(p.box_misalignment_sigma_rad >= 0.0)) {
-    throw RuntimeError("imu.box_misalignment_sigma_rad must be >= 0");
-  }
-  validate_triad(p.accel, "imu.accel");
-  validate_triad(p.gyro, "imu.gyro");
-}
 
 ImuState imu_init(const ImuParams& p, Rng& rng) {
   validate(p);

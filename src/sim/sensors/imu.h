@@ -22,34 +22,12 @@
 #include <limits>
 
 #include "common/rng.h"
+#include "common/sensor_params.h"
 #include "common/types.h"
 #include "link/sensor_messages.h"
 #include "sim/sensors/common.h"
 
 namespace rvd {
-
-// Error parameters of one triad. [u] is m/s^2 for the accelerometers and
-// rad/s for the gyros. Sigmas of per-run constants are drawn once by
-// imu_init (the thesis' "computed in the initialization process").
-struct InertialTriadParams {
-  double bias_sigma = 0.0;                   // per-run constant bias, per axis [u]
-  double scale_factor_sigma_ppm = 0.0;       // per-run scale-factor error, per axis
-  double axis_misalignment_sigma_rad = 0.0;  // per-run tilt of each sensing axis towards
-                                             // each of the other two IMU axes (6 angles)
-  double bias_instability_sigma = 0.0;       // Gauss-Markov stationary sigma (thesis B) [u]
-  double bias_instability_tau_s = std::numeric_limits<double>::infinity();
-  double random_walk = 0.0;       // [u] sqrt(s): VRW in m/s/sqrt(s), ARW in rad/sqrt(s)
-  AdcParams adc;                  // full scale [u] and word length
-  Vec3 bias_step = Vec3::Zero();  // bias-step fault, sensor axes [u]
-};
-
-struct ImuParams {
-  SensorTiming timing{0.01, 1, 0, 0};       // 100 Hz (thesis §4.1)
-  Vec3 position_BG_m = Vec3::Zero();        // IMU location, body-geometric frame
-  double box_misalignment_sigma_rad = 0.0;  // per-run, per axis (rotation vector)
-  InertialTriadParams accel;
-  InertialTriadParams gyro;
-};
 
 // Per-run constants (drawn by imu_init, may be set directly) and the
 // Gauss-Markov states of one triad.
@@ -73,12 +51,6 @@ struct ImuTruth {
   Vec3 omega_dot_BN_B_rad_s2 = Vec3::Zero();  // its rate of change (body frame)
   Vec3 r_com_BG_m = Vec3::Zero();             // current centre of mass, body-geometric frame
 };
-
-// Suggested nominal values (docs/sensors.md says why).
-ImuParams suggested_imu_params(double base_step_s);
-
-// RuntimeError naming the bad field.
-void validate(const ImuParams& p);
 
 // Draws the per-run constants (33 normals) and starts the Gauss-Markov
 // states from their stationary distribution.

@@ -4,65 +4,7 @@
 #include <string>
 
 namespace rvd {
-namespace {
-
-RangeBearingValues rb(double r, double az, double el) {
-  return {r, az, el};
-}
-
-void check_values(const RangeBearingValues& v, const std::string& what) {
-  if (!(v.range_m >= 0.0) || !(v.azimuth_rad >= 0.0) || !(v.elevation_rad >= 0.0)) {
-    throw RuntimeError(what + " must be >= 0");
-  }
-}
-
-}  // namespace
-
-RangeBearingParams suggested_radio_finder_params(double base_step_s) {
-  RangeBearingParams p;
-  p.timing = make_sensor_timing(base_step_s, 1.0, 0.0, 0.1);
-  p.position_BG_m = Vec3(0.0, -0.5, -0.5);  // on the docking face, boresight along +x body
-  p.min_range_m = 100.0;
-  p.max_range_m = 40000.0;
-  p.fov_half_angle_rad = 30.0 * kDegToRad;
-  p.bias_sigma_at_min_range = rb(0.1, 0.03 * kDegToRad, 0.03 * kDegToRad);
-  p.bias_sigma_at_max_range = rb(2.0, 0.2 * kDegToRad, 0.2 * kDegToRad);
-  p.noise_sigma_at_min_range = rb(0.05, 0.05 * kDegToRad, 0.05 * kDegToRad);
-  p.noise_sigma_at_max_range = rb(1.0, 0.3 * kDegToRad, 0.3 * kDegToRad);
-  return p;
-}
-
-RangeBearingParams suggested_lidar_params(double base_step_s) {
-  RangeBearingParams p;
-  p.timing = make_sensor_timing(base_step_s, 1.0, 0.0, 0.1);
-  p.position_BG_m = Vec3(0.0, 0.5, -0.5);
-  p.min_range_m = 1.0;
-  p.max_range_m = 5000.0;
-  p.fov_half_angle_rad = 20.0 * kDegToRad;
-  p.bias_sigma_at_min_range = rb(0.005, 0.002 * kDegToRad, 0.002 * kDegToRad);
-  p.bias_sigma_at_max_range = rb(0.05, 0.01 * kDegToRad, 0.01 * kDegToRad);
-  p.noise_sigma_at_min_range = rb(0.01, 0.005 * kDegToRad, 0.005 * kDegToRad);
-  p.noise_sigma_at_max_range = rb(0.1, 0.02 * kDegToRad, 0.02 * kDegToRad);
-  return p;
-}
-
-void validate(const RangeBearingParams& p, const char* name) {
-  const std::string n(name);
-  validate_sensor_timing(p.timing);
-  if (std::abs(p.q_SB.norm() - 1.0) > 1e-9)
-    throw RuntimeError(n + ".q_SB must be a unit quaternion");
-  if (!(p.min_range_m > 0.0)) throw RuntimeError(n + ".min_range_m must be > 0");
-  if (!(p.max_range_m > p.min_range_m) || !std::isfinite(p.max_range_m)) {
-    throw RuntimeError(n + ".max_range_m must be finite and > min_range_m");
-  }
-  if (!(p.fov_half_angle_rad > 0.0) || !(p.fov_half_angle_rad <= kPi)) {
-    throw RuntimeError(n + ".fov_half_angle must be in (0, 180] deg");
-  }
-  check_values(p.bias_sigma_at_min_range, n + ".bias_sigma_at_min_range");
-  check_values(p.bias_sigma_at_max_range, n + ".bias_sigma_at_max_range");
-  check_values(p.noise_sigma_at_min_range, n + ".noise_sigma_at_min_range");
-  check_values(p.noise_sigma_at_max_range, n + ".noise_sigma_at_max_range");
-}
+namespace {}  // namespace
 
 Vec3 point_in_sensor_frame(const Vec3& r_PC_B_m, const Vec3& r_com_BG_m, const Vec3& sensor_BG_m,
                            const Quat& q_SB) {

@@ -30,31 +30,12 @@
 #pragma once
 
 #include "common/rng.h"
+#include "common/sensor_params.h"
 #include "common/types.h"
 #include "link/sensor_messages.h"
 #include "sim/sensors/common.h"
 
 namespace rvd {
-
-struct RangeBearingValues {
-  double range_m = 0.0;
-  double azimuth_rad = 0.0;
-  double elevation_rad = 0.0;
-};
-
-struct RangeBearingParams {
-  SensorTiming timing{0.01, 100, 0, 0};  // 1 Hz (thesis §4.1)
-  Vec3 position_BG_m = Vec3::Zero();     // sensor location, body-geometric frame
-  Quat q_SB = Quat::Identity();          // mounting: body -> sensor
-  double min_range_m = 1.0;
-  double max_range_m = 1000.0;
-  double fov_half_angle_rad = kPi / 6.0;
-  RangeBearingValues bias_sigma_at_min_range;
-  RangeBearingValues bias_sigma_at_max_range;
-  RangeBearingValues noise_sigma_at_min_range;
-  RangeBearingValues noise_sigma_at_max_range;
-  RangeBearingValues bias_step;  // bias-step fault
-};
 
 struct RangeBearingState {
   Vec3 bias_unit = Vec3::Zero();  // standard normal draws for the range, azimuth, elevation biases
@@ -64,13 +45,6 @@ struct RangeBearingTruth {
   Vec3 r_PC_B_m = Vec3::Zero();    // tracked point relative to the chaser CoM, chaser body axes
   Vec3 r_com_BG_m = Vec3::Zero();  // chaser centre of mass, body-geometric frame
 };
-
-// Suggested nominal values (docs/sensors.md says why).
-RangeBearingParams suggested_radio_finder_params(double base_step_s);
-RangeBearingParams suggested_lidar_params(double base_step_s);
-
-// `name` prefixes the messages ("radio_finder", "lidar").
-void validate(const RangeBearingParams& p, const char* name = "range_bearing");
 
 // The tracked point in the sensor frame (Eq. 3.90 with the sign fixed).
 Vec3 point_in_sensor_frame(const Vec3& r_PC_B_m, const Vec3& r_com_BG_m, const Vec3& sensor_BG_m,

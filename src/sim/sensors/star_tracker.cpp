@@ -4,38 +4,6 @@
 
 namespace rvd {
 
-StarTrackerParams suggested_star_tracker_params(double base_step_s) {
-  StarTrackerParams p;
-  p.timing = make_sensor_timing(base_step_s, 10.0, 0.0, 0.1);
-  // Boresight (sensor +x) along body -z: the zenith in the LVLH hold, so the
-  // Earth (68 deg half-angle from 500 km) never enters the field of view.
-  // The sensor frame is the body frame turned by +90 deg about y (x to -z).
-  p.q_SB = rotation_quat(Vec3(0.0, 0.5 * kPi, 0.0)).conjugate();
-  p.mounting_error_sigma_rad = 50e-6;
-  const double arcsec = kDegToRad / 3600.0;
-  p.noise_sigma0_rad = Vec3(40.0 * arcsec, 5.0 * arcsec, 5.0 * arcsec);
-  // The error doubles at 1 deg/s.
-  p.noise_rate_gain_s = p.noise_sigma0_rad / kDegToRad;
-  p.max_rate_rad_s = 3.0 * kDegToRad;
-  return p;
-}
-
-void validate(const StarTrackerParams& p) {
-  validate_sensor_timing(p.timing);
-  if (std::abs(p.q_SB.norm() - 1.0) > 1e-9)
-    throw RuntimeError("star_tracker.q_SB must be a unit quaternion");
-  if (!(p.mounting_error_sigma_rad >= 0.0)) {
-    throw RuntimeError("star_tracker.mounting_error_sigma_rad must be >= 0");
-  }
-  if (!(p.noise_sigma0_rad.minCoeff() >= 0.0)) {
-    throw RuntimeError("star_tracker.noise_sigma0_rad must be >= 0");
-  }
-  if (!(p.noise_rate_gain_s.minCoeff() >= 0.0)) {
-    throw RuntimeError("star_tracker.noise_rate_gain_s must be >= 0");
-  }
-  if (!(p.max_rate_rad_s > 0.0)) throw RuntimeError("star_tracker.max_rate_rad_s must be > 0");
-}
-
 StarTrackerState star_tracker_init(const StarTrackerParams& p, Rng& rng) {
   validate(p);
   StarTrackerState s;

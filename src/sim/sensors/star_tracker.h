@@ -18,21 +18,12 @@
 #include <limits>
 
 #include "common/rng.h"
+#include "common/sensor_params.h"
 #include "common/types.h"
 #include "link/sensor_messages.h"
 #include "sim/sensors/common.h"
 
 namespace rvd {
-
-struct StarTrackerParams {
-  SensorTiming timing{0.01, 10, 0, 0};    // 10 Hz (thesis §4.1)
-  Quat q_SB = Quat::Identity();           // nominal mounting: body -> sensor
-  double mounting_error_sigma_rad = 0.0;  // per-run, per sensor axis
-  Vec3 noise_sigma0_rad = Vec3::Zero();   // per sensor axis, at rest (x = about boresight)
-  Vec3 noise_rate_gain_s = Vec3::Zero();  // extra sigma per rad/s of |omega| [rad/(rad/s)]
-  double max_rate_rad_s = std::numeric_limits<double>::infinity();  // NACQ above
-  Vec3 bias_step_rad = Vec3::Zero();  // bias-step fault, rotation vector, sensor axes
-};
 
 struct StarTrackerState {
   Vec3 mounting_error_rad = Vec3::Zero();  // q_bias as a rotation vector, sensor axes
@@ -42,11 +33,6 @@ struct StarTrackerTruth {
   Quat q_NB = Quat::Identity();          // true attitude, body -> inertial
   Vec3 omega_BN_B_rad_s = Vec3::Zero();  // inertial body rate
 };
-
-// Suggested nominal values (docs/sensors.md says why).
-StarTrackerParams suggested_star_tracker_params(double base_step_s);
-
-void validate(const StarTrackerParams& p);
 
 // Draws the mounting error (3 normals).
 StarTrackerState star_tracker_init(const StarTrackerParams& p, Rng& rng);

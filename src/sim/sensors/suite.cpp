@@ -4,25 +4,6 @@
 #include "common/rotation.h"
 
 namespace rvd {
-SensorSuiteParams suggested_sensor_suite(double base_step_s) {
-  SensorSuiteParams p;
-  p.gps = suggested_gps_params(base_step_s);
-  p.imu = suggested_imu_params(base_step_s);
-  p.star_tracker = suggested_star_tracker_params(base_step_s);
-  p.radio_finder = suggested_radio_finder_params(base_step_s);
-  p.lidar = suggested_lidar_params(base_step_s);
-  p.camera = suggested_camera_params(base_step_s);
-  return p;
-}
-
-void validate(const SensorSuiteParams& p) {
-  validate(p.gps);
-  validate(p.imu);
-  validate(p.star_tracker);
-  validate(p.radio_finder, "radio_finder");
-  validate(p.lidar, "lidar");
-  validate(p.camera);
-}
 
 SensorSuite::SensorSuite(const SensorSuiteParams& params, std::uint64_t seed, const Epoch& epoch)
     : params_(params),

@@ -17,27 +17,6 @@
 
 namespace rvd {
 
-struct SensorSuiteParams {
-  bool enabled = true;  // false: every sensor message stays NOP (ideal navigation only)
-  GpsParams gps;
-  ImuParams imu;
-  StarTrackerParams star_tracker;
-  RangeBearingParams radio_finder;
-  RangeBearingParams lidar;
-  CameraParams camera;
-  SensorFaults gps_faults, imu_faults, star_tracker_faults, radio_finder_faults, lidar_faults,
-      camera_faults;
-};
-
-// The nominal suite of docs/sensors.md for a base step.
-SensorSuiteParams suggested_sensor_suite(double base_step_s);
-
-// Each sensor's consistency checks (ranges, limits, timing); throws
-// RuntimeError naming the sensor. The suite checks its parameters on
-// construction; the scenario reader calls it to report the problem with its
-// place in the file.
-void validate(const SensorSuiteParams& p);
-
 // Everything the sensors need from the truth at one tick.
 struct SensorTruthInputs {
   Ticks tick = 0;
