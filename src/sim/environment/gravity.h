@@ -18,14 +18,15 @@
 // acceleration by 0.22 %). mu is the EGM96/WGS84 3.986004418e14 m^3/s^2.
 #pragma once
 
+#include "common/earth.h"
 #include "common/types.h"
 
 namespace rvd {
 
 struct GravityParams {
-  double mu_m3_s2 = 3.986004418e14;
-  double j2 = 1.08262668e-3;
-  double equatorial_radius_m = 6378137.0;
+  double mu_m3_s2 = kEarthMu_m3_s2;
+  double j2 = kEarthJ2;
+  double equatorial_radius_m = kEarthGravityRadius_m;
   bool j2_enabled = true;
   // Rotation axis in ECI (unit). Use EarthRotation::pole_N() so that J2 and
   // the atmosphere share the pole; N's z axis differs from it by 0.14 deg in
