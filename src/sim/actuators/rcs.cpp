@@ -2,21 +2,21 @@
 
 namespace rvd {
 
-ThrusterSet table_3_16_thrusters(double thrust_N, double isp_s) {
-  // Thruster k of axis a: positions cycle through the four corners of the
-  // x = -2 m plane; directions as printed in Table 3.16.
-  const Vec3 corner[4] = {
-      {-2.0, 0.8, 0.8}, {-2.0, -0.8, 0.8}, {-2.0, -0.8, -0.8}, {-2.0, 0.8, -0.8}};
-  const Vec3 dir[12] = {{1, 0, 0}, {-1, 0, 0}, {1, 0, 0},  {-1, 0, 0}, {0, -1, 0}, {0, 1, 0},
-                        {0, 1, 0}, {0, -1, 0}, {0, 0, -1}, {0, 0, -1}, {0, 0, 1},  {0, 0, 1}};
+static_assert(kRcsThrusters == kThrusterCount, "one thruster model per designed thruster");
+
+ThrusterSet thrusters_of(const ThrusterLayout& layout, double thrust_N, double isp_s) {
   ThrusterSet set;
   for (int i = 0; i < kThrusterCount; ++i) {
-    set[i].position_BG_m = corner[i % 4];
-    set[i].direction_B = dir[i];
+    set[i].position_BG_m = layout.position_BG_m[i];
+    set[i].direction_B = layout.direction_B[i];
     set[i].thrust_N = thrust_N;
     set[i].isp_s = isp_s;
   }
   return set;
+}
+
+ThrusterSet table_3_16_thrusters(double thrust_N, double isp_s) {
+  return thrusters_of(table_3_16_layout(), thrust_N, isp_s);
 }
 
 RcsOutput rcs_output(const ThrusterSet& thrusters, const std::array<bool, kThrusterCount>& open,

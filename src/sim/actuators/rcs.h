@@ -8,6 +8,7 @@
 #include <array>
 
 #include "common/types.h"
+#include "common/vehicle_design.h"
 #include "link/frames.h"
 
 namespace rvd {
@@ -21,6 +22,8 @@ struct ThrusterParams {
 
 using ThrusterSet = std::array<ThrusterParams, kThrusterCount>;
 
+// The designed thrusters (common/vehicle_design.h), each with one thrust and Isp.
+ThrusterSet thrusters_of(const ThrusterLayout& layout, double thrust_N, double isp_s);
 // Table 3.16 geometry (1X..4X, 1Y..4Y, 1Z..4Z) with one thrust and Isp.
 ThrusterSet table_3_16_thrusters(double thrust_N, double isp_s);
 
