@@ -75,10 +75,11 @@ add_executable(rvdsim ${app_sources})
 target_link_libraries(rvdsim PRIVATE rvd_mission CLI11::CLI11)
 target_compile_definitions(rvdsim PRIVATE RVDSIM_DEFAULT_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
-# The flight software as its own process (docs/link.md). It links the mission
-# library for the scenario loader; it runs only the flight software.
+# The flight software as its own process (docs/link.md): the flight
+# software's library with its own configuration reader, the link and common;
+# no simulator code (tests/layering/symbols.sh checks it).
 add_executable(rvdgnc apps/rvdgnc/main.cpp)
-target_link_libraries(rvdgnc PRIVATE rvd_mission CLI11::CLI11)
+target_link_libraries(rvdgnc PRIVATE rvd_gnc rvd_link rvd_common CLI11::CLI11)
 
 include(CTest)
 if(BUILD_TESTING)

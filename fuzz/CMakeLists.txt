@@ -162,8 +162,10 @@ set(rvd_fuzz_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fuzzer.cpp
   ${PROJECT_SOURCE_DIR}/src/common/config.cpp
   ${PROJECT_SOURCE_DIR}/src/mission/scenario.cpp
-  ${PROJECT_SOURCE_DIR}/src/mission/scenario_sensors.cpp
-  ${PROJECT_SOURCE_DIR}/src/mission/scenario_gnc.cpp)
+  ${PROJECT_SOURCE_DIR}/src/common/sensor_params_reader.cpp
+  ${PROJECT_SOURCE_DIR}/src/gnc/config/vehicle_design_reader.cpp
+  ${PROJECT_SOURCE_DIR}/src/gnc/config/gnc_readers.cpp
+  ${PROJECT_SOURCE_DIR}/src/gnc/config/flight_reader.cpp)
 set(rvd_objects)
 foreach(src IN LISTS rvd_fuzz_sources)
   get_filename_component(stem ${src} NAME_WE)

@@ -1,5 +1,6 @@
-// rvdgnc: the flight software as its own process. It loads the same scenario
-// as the simulator (for its GncParams and the log period), connects to
+// rvdgnc: the flight software as its own process. It reads its part of the
+// same scenario file as the simulator (gnc/config/flight_reader.h: its
+// parameters, the log period, its link identity), connects to
 // `rvdsim serve`, checks that both run the same scenario (the handshake of
 // docs/link.md) and answers every step until the simulator's bye, writing
 // gnc.csv (and nav.csv) into the run folder, which the simulator prepared:
@@ -15,8 +16,8 @@
 #include "../shared/link_timeouts.h"
 #include "common/error.h"
 #include "common/interrupt.h"
-#include "mission/gnc_endpoint.h"
-#include "mission/scenario.h"
+#include "gnc/config/flight_reader.h"
+#include "gnc/host/flight_software_client.h"
 
 namespace {
 
@@ -79,12 +80,12 @@ int main(int argc, char** argv) {
   try {
     rvd::GncClientOptions o;
     parse_endpoint(endpoint, o.host, o.port);
-    const rvd::Scenario scenario = rvd::load_scenario(scenario_file, overrides);
+    const rvd::FlightConfig config = rvd::load_flight_config(scenario_file, overrides);
     o.output_dir = output_dir.empty()
                        ? "out/" + std::filesystem::path(scenario_file).stem().string()
                        : output_dir;
     o.link = {rvd::cli::millis_of(timeout_s), rvd::cli::millis_of(connect_timeout_s)};
-    const rvd::Ticks steps = rvd::run_flight_software_client(scenario, o);
+    const rvd::Ticks steps = rvd::run_flight_software_client(config, o);
     std::printf("rvdgnc: %lld steps answered; gnc.csv in %s\n", static_cast<long long>(steps),
                 o.output_dir.c_str());
     return 0;

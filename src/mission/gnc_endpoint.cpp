@@ -5,23 +5,12 @@
 #include <filesystem>
 
 #include "common/error.h"
-#include "common/interrupt.h"
+#include "gnc/config/flight_reader.h"
 #include "gnc/housekeeping.h"
 
 namespace rvd {
 
 namespace {
-
-// 64-bit FNV-1a: small, stable across platforms and releases, enough to tell
-// two scenario texts apart (it is an identity check, not a security one).
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
 
 // Closing after an error: the peer may be gone already, so do not wait long.
 constexpr link::Millis kAbortWait{1000};
@@ -42,38 +31,14 @@ Ticks log_period_ticks(const Scenario& s) {
   return static_cast<Ticks>(std::llround(1.0 / (s.run.log_rate_hz * s.world.step_s)));
 }
 
-// --- FlightSoftwareHost ------------------------------------------------------
-
-FlightSoftwareHost::FlightSoftwareHost(const Scenario& s, const std::string& output_dir)
-    : fsw_(s.gnc) {
-  if (!output_dir.empty()) {
-    std::filesystem::create_directories(output_dir);
-    log_ = GncLog(output_dir, s.world.step_s, log_period_ticks(s),
-                  s.gnc.navigation.mode == NavigationMode::kFilter, s.gnc.plan.phase_names());
-  }
-}
-
-GncAnswer FlightSoftwareHost::step(const SensorFrame& frame) {
-  GncAnswer a;
-  a.command = fsw_.step(frame);
-  a.telemetry = fsw_.telemetry();
-  a.events = fsw_.take_events();
-  log_.step(frame, a.telemetry);
-  return a;
-}
-
-void FlightSoftwareHost::finish(Ticks final_tick) {
-  log_.finish(final_tick, fsw_.telemetry());
-}
-
-void FlightSoftwareHost::abandon() noexcept {
-  log_.abandon();
+FlightConfig flight_config(const Scenario& s) {
+  return FlightConfig{s.gnc, log_period_ticks(s), link_identity(s)};
 }
 
 // --- InProcessGnc ------------------------------------------------------------
 
 InProcessGnc::InProcessGnc(const Scenario& s, const std::string& output_dir)
-    : host_(s, output_dir) {}
+    : host_(s.gnc, log_period_ticks(s), output_dir) {}
 
 void InProcessGnc::request(const SensorFrame& frame) {
   answers_.push_back(host_.step(frame));
@@ -93,15 +58,7 @@ void InProcessGnc::finish(Ticks final_tick) {
 // --- Identity ----------------------------------------------------------------
 
 link::Handshake link_identity(const Scenario& s) {
-  link::Handshake h;
-  h.scenario_name = std::filesystem::path(s.name).stem().string();
-  if (h.scenario_name.size() > link::kMaxScenarioNameBytes) {
-    h.scenario_name.resize(link::kMaxScenarioNameBytes);
-  }
-  h.scenario_hash = fnv1a64(s.resolved_yaml);
-  h.step_s = s.world.step_s;
-  h.seed = s.run.seed;
-  return h;
+  return flight_identity(s.name, s.flight_part, s.world.step_s, s.run.seed);
 }
 
 // --- Command validation ------------------------------------------------------
@@ -235,70 +192,7 @@ void RemoteGnc::abort(Ticks tick) noexcept {
 // --- The flight-software client ----------------------------------------------
 
 Ticks run_flight_software_client(const Scenario& s, const GncClientOptions& o) {
-  const link::Handshake identity = link_identity(s);
-  link::TcpConnection c = link::tcp_connect(o.host, o.port, o.link.connect_timeout);
-  link::PacketStreamWriter tx(link::PacketType::kTelecommand);
-  link::PacketStreamReader rx(link::flight_software_reader_config());
-  const link::Handshake theirs =
-      link::read_handshake(link::receive_packet(c, rx, o.link.timeout, "handshake"));
-  // Answer with our own identity first, so that on a mismatch the simulator
-  // reports it too, then check.
-  link::write_handshake(tx, identity);
-  c.send_all(tx.take(), o.link.timeout, "handshake answer");
-  link::check_handshake_match(theirs, identity);
-
-  FlightSoftwareHost host(s, o.output_dir);
-  link::SensorFrameAssembler assembler(identity.step_s);
-  Ticks steps = 0;
-  Ticks last_tick = 0;
-  try {
-    for (;;) {
-      // A signal that came while this side was busy (a wait it interrupts
-      // reports it itself, tcp.cpp).
-      if (o.stop_on_interrupt && interrupt_requested()) {
-        throw_if_interrupted("answering step " + std::to_string(steps));
-      }
-      const link::Packet p = link::receive_packet(c, rx, o.link.timeout,
-                                                  steps == 0 ? "the first step" : "the next step");
-      if (p.apid == link::apid::kBye) {
-        const link::Bye bye = link::read_bye(p);
-        if (bye.reason == link::ByeReason::kAborted) {
-          // The log is closed on its last whole row before the simulator
-          // sees this side close (it writes its summary after that).
-          host.abandon();
-          c.close_gracefully(o.link.timeout);
-          throw SimulatorAborted("the simulator aborted the run at tick " +
-                                 std::to_string(bye.final_tick));
-        }
-        host.finish(bye.final_tick);
-        rx.finish();
-        c.close_gracefully(o.link.timeout);
-        return steps;
-      }
-      const std::optional<SensorFrame> frame = assembler.add(p);
-      if (!frame) continue;
-      last_tick = frame->tick;
-      const GncAnswer a = host.step(*frame);
-      for (const GncEvent& e : a.events) {
-        std::string text = e.text;
-        if (text.size() > link::kMaxEventTextBytes) text.resize(link::kMaxEventTextBytes);
-        link::write_gnc_event(tx, link::GncEventMessage{frame->tick, text}, identity.step_s);
-      }
-      write_gnc_housekeeping(tx, a.telemetry, identity.step_s);
-      link::write_command_answer(tx, a.command, identity.step_s);
-      c.send_all(tx.pending(), o.link.timeout, "the answer");
-      tx.clear();
-      ++steps;
-    }
-  } catch (const Interrupted& e) {
-    // Stopped by a signal: the log ends on its last whole row, and the
-    // simulator reads an orderly end of the connection (not a reset).
-    host.abandon();
-    c.close_gracefully(kAbortWait);
-    throw Interrupted(e.signal(), "interrupted by " + signal_name(e.signal()) + " after tick " +
-                                      std::to_string(last_tick) + " (" + std::to_string(steps) +
-                                      " steps answered)");
-  }
+  return run_flight_software_client(flight_config(s), o);
 }
 
 }  // namespace rvd

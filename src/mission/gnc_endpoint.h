@@ -7,9 +7,9 @@
 //   RemoteGnc     the flight software at the other end of a TCP link,
 //                 speaking docs/link.md (rvdsim serve, rvdsim run --link tcp)
 //
-// The flight-software side of both is FlightSoftwareHost: the flight software
-// and its own log (gnc.csv, GncLog), the same code in the simulator's process
-// and in rvdgnc, so the log has the same bytes in every mode.
+// The flight-software side of both is FlightSoftwareHost
+// (gnc/host/flight_software_host.h): the flight software and its own log, the
+// same code in the simulator's process and in rvdgnc.
 #pragma once
 
 #include <cstdint>
@@ -17,20 +17,15 @@
 #include <string>
 #include <vector>
 
+#include "gnc/config/flight_config.h"
 #include "gnc/flight_software.h"
+#include "gnc/host/flight_software_client.h"
+#include "gnc/host/flight_software_host.h"
 #include "link/messages.h"
 #include "link/tcp.h"
-#include "mission/gnc_log.h"
 #include "mission/scenario.h"
 
 namespace rvd {
-
-// What the flight software answers for one sensor frame.
-struct GncAnswer {
-  CommandFrame command;
-  GncTelemetry telemetry;        // after the step
-  std::vector<GncEvent> events;  // raised in the step
-};
 
 class GncEndpoint {
  public:
@@ -56,21 +51,6 @@ class GncEndpoint {
 // Steps between log rows: run.log_rate_hz at sim.step_s.
 Ticks log_period_ticks(const Scenario& s);
 
-// The flight software and its log: what runs on the flight-software side of
-// any endpoint. output_dir empty: no log.
-class FlightSoftwareHost {
- public:
-  FlightSoftwareHost(const Scenario& s, const std::string& output_dir);
-
-  GncAnswer step(const SensorFrame& frame);
-  void finish(Ticks final_tick);  // the last gnc.csv row; closes the log
-  void abandon() noexcept;        // the run stopped: the log's rows so far, closed
-
- private:
-  FlightSoftware fsw_;
-  GncLog log_;
-};
-
 class InProcessGnc final : public GncEndpoint {
  public:
   InProcessGnc(const Scenario& s, const std::string& output_dir);
@@ -87,18 +67,12 @@ class InProcessGnc final : public GncEndpoint {
 
 // --- Over TCP ----------------------------------------------------------------
 
-struct LinkOptions {
-  // Every wait for the peer once connected (handshake, each step's answer,
-  // the next step, the close).
-  link::Millis timeout{10000};
-  // The wait for the peer to connect (server) or to listen (client).
-  link::Millis connect_timeout{60000};
-};
-
-// The identity both sides state in the handshake: the scenario file's stem
-// as the name, a 64-bit FNV-1a hash of the resolved YAML (overrides applied),
-// the base step and the seed. The same file with the same --set overrides
-// gives the same identity wherever it is loaded.
+// The identity both sides state in the handshake (flight_identity,
+// gnc/config/flight_reader.h): the scenario file's stem as the name, a 64-bit
+// FNV-1a hash of the flight software's part of the resolved scenario
+// (overrides applied), the base step and the seed. The same file with the
+// same overrides of the flight software's keys gives the same identity
+// wherever it is loaded.
 link::Handshake link_identity(const Scenario& s);
 
 // What the simulator accepts of a flight software's command (RemoteGnc
@@ -147,30 +121,12 @@ class RemoteGnc final : public GncEndpoint {
   bool closed_ = false;
 };
 
-// The flight software's end (rvdgnc, and the thread of rvdsim run --link
-// tcp): connects, answers the handshake with link_identity(s) and stops if
-// the simulator's differs, then answers every step until the bye. gnc.csv
-// (and nav.csv) go to output_dir (empty: none), which is never cleared: the
-// simulator owns the folder. Throws RuntimeError on any link problem,
-// SimulatorAborted when the simulator ends the run with an abort bye, and
-// Interrupted on a signal (when stop_on_interrupt).
-struct GncClientOptions {
-  std::string host = "127.0.0.1";
-  std::uint16_t port = 0;
-  std::string output_dir;
-  LinkOptions link;
-  // rvdgnc stops on SIGINT/SIGTERM/SIGHUP (the simulator then sees the
-  // connection close). In the thread of `rvdsim run --link tcp` the
-  // simulator's side decides and ends the flight software with its bye.
-  bool stop_on_interrupt = true;
-};
+// The flight software's configuration for this scenario: its parameters,
+// log period and link identity (gnc/config/flight_config.h).
+FlightConfig flight_config(const Scenario& s);
 
-class SimulatorAborted : public RuntimeError {
- public:
-  using RuntimeError::RuntimeError;
-};
-
-// Returns the number of steps answered.
+// The flight software's end of the link for this scenario
+// (gnc/host/flight_software_client.h, with flight_config(s)).
 Ticks run_flight_software_client(const Scenario& s, const GncClientOptions& options);
 
 }  // namespace rvd

@@ -1,63 +1,26 @@
 #include "mission/scenario.h"
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <climits>
 #include <cmath>
 #include <cstdio>
 
 #include "common/frames.h"
 #include "common/rotation.h"
+#include "common/sensor_params_reader.h"
 #include "common/time.h"
+#include "gnc/config/flight_reader.h"
+#include "gnc/config/gnc_readers.h"
+#include "gnc/config/vehicle_design_reader.h"
 #include "mission/scenario_limits.h"
-#include "mission/scenario_readers.h"
 
 namespace rvd {
 namespace {
-
-using scenario_io::read_navigation;
-using scenario_io::read_plan;
-using scenario_io::read_sensors;
 
 // Shortest text of a number for a message.
 std::string number_text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
-}
-
-// A rate whose period is a whole number of base steps (at least one); the
-// rate's range keeps the period within the longest run.
-double period_of_rate(const ConfigNode& node, const std::string& key, double step_s) {
-  const double rate = node.number(key, limits::rate_hz());
-  const double steps = 1.0 / (rate * step_s);
-  if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1.0) {
-    node.fail(key, "must make its period a whole number of sim.step_s (1 / (" + number_text(rate) +
-                       " Hz x " + number_text(step_s) + " s) = " + number_text(steps) +
-                       " steps): choose a rate that divides 1 / sim.step_s = " +
-                       number_text(1.0 / step_s) + " Hz");
-  }
-  return 1.0 / rate;
-}
-
-// "YYYY-MM-DDThh:mm:ss[.fff][Z]", UTC.
-UtcDateTime parse_utc(const ConfigNode& node, const std::string& key) {
-  const std::string text = node.text(key);
-  UtcDateTime u;
-  char tail[8] = {0};
-  const int n = std::sscanf(text.c_str(), "%d-%d-%dT%d:%d:%lf%7s", &u.year, &u.month, &u.day,
-                            &u.hour, &u.minute, &u.second, tail);
-  const bool tail_ok = n == 6 || (n == 7 && std::string(tail) == "Z");
-  if (!tail_ok || u.month < 1 || u.month > 12 || u.day < 1 || u.day > 31 || u.hour < 0 ||
-      u.hour > 23 || u.minute < 0 || u.minute > 59 || u.second < 0.0 || u.second >= 61.0) {
-    node.fail(key, "must be a UTC time like 2026-03-20T06:00:00Z (got '" + text + "')");
-  }
-  try {
-    epoch_from_utc(u);
-  } catch (const std::exception& e) {
-    node.fail(key, std::string("is not a usable epoch: ") + e.what());
-  }
-  return u;
 }
 
 void read_aero(const ConfigNode& node, VehicleAero& aero) {
@@ -134,17 +97,6 @@ void check_chaser_start(const ConfigNode& initial, const Scenario& s) {
   }
 }
 
-void check_inertia(const ConfigNode& node, const std::string& key, const Mat3& J) {
-  if ((J - J.transpose()).cwiseAbs().maxCoeff() > 1e-9 * J.cwiseAbs().maxCoeff()) {
-    node.fail(key, "must be symmetric");
-  }
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(J);
-  const Vec3 p = eig.eigenvalues();
-  if (p.minCoeff() <= 0.0) node.fail(key, "must be positive definite");
-  if (p[0] + p[1] < p[2] * (1.0 - 1e-12))
-    node.fail(key, "violates the triangle inequality of principal moments");
-}
-
 }  // namespace
 
 Scenario load_scenario(const std::string& file, const std::vector<std::string>& overrides) {
@@ -172,23 +124,25 @@ Scenario read_scenario(const ConfigDocument& doc) {
                                  number_text(limits::kMinOrbitRadius_m) + " m)");
     }
   }
-  const double w0 = s.world.orbit.rate_rad_s();
-
   WorldParams& w = s.world;
   read_environment(root.child("environment"), w.environment);
   // The target's orbit plane is laid on the equator of the pole that J2 and
   // the atmosphere use, so inclination and RAAN mean what they say.
+  // The vehicle as designed (mass, inertia, centre of mass, ports,
+  // thrusters, wheels): the world's vehicle below and the flight software's
+  // knowledge of it both start from it.
+  VehicleDesign& d = s.design;
   ChaserParams& c = w.chaser;
   const ConfigNode chaser = root.child("chaser");
-  c.mass_kg = chaser.number("mass_kg", limits::mass_kg());
+  read_chaser_design(chaser, d);
+  c.mass_kg = d.mass_kg;
   c.dry_mass_kg = chaser.number("dry_mass_kg", 0.0, Range::between(0.0, limits::kMaxMass_kg));
   if (c.dry_mass_kg >= c.mass_kg) {
     chaser.fail("dry_mass_kg", "must be below chaser.mass_kg: the tank would start empty");
   }
-  c.inertia_B = chaser.mat3("inertia_kgm2", limits::inertia_kgm2());
-  check_inertia(chaser, "inertia_kgm2", c.inertia_B);
-  c.com_BG_m = chaser.vec3("com_BG_m", limits::body_offset_m());
-  w.ports.chaser_port_BG_m = chaser.vec3("port_BG_m", limits::body_offset_m());
+  c.inertia_B = d.inertia_B;
+  c.com_BG_m = d.com_BG_m;
+  w.ports.chaser_port_BG_m = d.chaser_port_BG_m;
   read_aero(chaser, c.aero);
   read_srp(chaser, c.srp, c.com_BG_m);
   const ConfigNode initial = chaser.child("initial");
@@ -203,7 +157,8 @@ Scenario read_scenario(const ConfigDocument& doc) {
 
   TargetParams& tp = w.target;
   const ConfigNode target = root.child("target");
-  w.ports.target_port_T_m = target.vec3("port_T_m", limits::body_offset_m());
+  read_target_design(target, d);
+  w.ports.target_port_T_m = d.target_port_T_m;
   tp.mass_kg = target.number("mass_kg", limits::mass_kg());
   read_aero(target, tp.aero);
   read_srp(target, tp.srp, Vec3::Zero());
@@ -216,9 +171,8 @@ Scenario read_scenario(const ConfigDocument& doc) {
 
   const ConfigNode actuators = root.child("actuators");
   const ConfigNode rcs = actuators.child("rcs");
-  const double thrust = rcs.number("thrust_N", limits::positive_force_N());
-  const double isp = rcs.number("isp_s", Range::between(1.0, 1e5));
-  c.thrusters = table_3_16_thrusters(thrust, isp);
+  read_rcs_design(rcs, d);
+  c.thrusters = thrusters_of(d.thrusters, d.thrust_N, d.isp_s);
   {
     const ConfigNode err = rcs.child("errors");
     ThrusterErrorSigmas& sg = c.thruster_errors.sigma;
@@ -231,32 +185,12 @@ Scenario read_scenario(const ConfigDocument& doc) {
     sg.position_bias_m = err.number("position_bias_sigma_m", 0.0, Range::between(0.0, 0.5));
   }
   const ConfigNode wheels = actuators.child("wheels");
-  const double wheel_inertia =
-      wheels.number("inertia_kgm2", Range::between(1e-9, limits::kMaxInertia_kgm2));
-  const double wheel_torque = wheels.number("max_torque_Nm", limits::positive_force_N());
-  const double wheel_speed =
-      wheels.number("max_speed_rpm", Range::between(1e-3, 1e6)) * 2.0 * kPi / 60.0;
-  Eigen::Matrix3Xd axes = Eigen::Matrix3d::Identity();
-  if (wheels.has("axes_B")) {
-    const std::vector<ConfigNode> list = wheels.items("axes_B");
-    if (list.size() < 3 || list.size() > static_cast<std::size_t>(kMaxWheels)) {
-      wheels.fail("axes_B", "must list 3 to " + std::to_string(kMaxWheels) + " wheel axes");
-    }
-    axes.resize(3, static_cast<Eigen::Index>(list.size()));
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const Vec3 a = list[i].as_vec3(Range::between(-1e6, 1e6));
-      if (a.norm() < 1e-9) list[i].fail_here("must not be a zero vector");
-      axes.col(static_cast<Eigen::Index>(i)) = a.normalized();
-    }
-    // The wheels must span the three body axes.
-    if (Eigen::JacobiSVD<Eigen::Matrix3Xd>(axes).singularValues().minCoeff() < 1e-3) {
-      wheels.fail("axes_B", "do not span three dimensions");
-    }
-  }
+  read_wheel_design(wheels, d);
   {
-    WheelAxes z(3, axes.cols());
-    for (Eigen::Index i = 0; i < axes.cols(); ++i) z.col(i) = axes.col(i);
-    c.wheels = identical_wheels(z, wheel_inertia, wheel_torque, wheel_speed);
+    WheelAxes z(3, d.wheel_axes_B.cols());
+    for (Eigen::Index i = 0; i < d.wheel_axes_B.cols(); ++i) z.col(i) = d.wheel_axes_B.col(i);
+    c.wheels =
+        identical_wheels(z, d.wheel_inertia_kgm2, d.wheel_max_torque_Nm, d.wheel_max_speed_rad_s);
     const ConfigNode err = wheels.child("errors");
     c.wheel_errors.misalignment_rad =
         err.number("misalignment_sigma_deg", Range::between(0.0, 10.0)) * kDegToRad;
@@ -287,110 +221,10 @@ Scenario read_scenario(const ConfigDocument& doc) {
       safety.number("corridor_half_angle_deg", Range{0.0, 90.0, false, true});
   s.safety.corridor_radius_m = safety.number("corridor_radius_m", limits::length_m());
 
-  // Flight software: its knowledge of the vehicle is the as-designed values
-  // above; later dispersions act on the truth only.
-  const ConfigNode gnc = root.child("gnc");
-  GncParams& g = s.gnc;
-  const bool filter_navigation = gnc.choice("navigation", {"ideal", "filter"}) == "filter";
-  g.guidance_frame = gnc.choice("guidance_frame", {"curvilinear", "rectilinear"}) == "curvilinear"
-                         ? GuidanceFrame::kCurvilinear
-                         : GuidanceFrame::kRectilinear;
-  g.mu_m3_s2 = w.environment.gravity.mu_m3_s2;
-  g.step_s = w.step_s;
-  g.control_period_s = period_of_rate(gnc, "control_rate_hz", w.step_s);
-  VehicleModel& v = g.vehicle;
-  v.initial_mass_kg = c.mass_kg;
-  v.isp_s = isp;
-  v.inertia_B = c.inertia_B;
-  v.com_BG_m = c.com_BG_m;
-  for (int i = 0; i < kThrusterCount; ++i) {
-    v.thrusters.position_BG_m[i] = c.thrusters[i].position_BG_m;
-    v.thrusters.direction_B[i] = c.thrusters[i].direction_B;
-  }
-  v.wheel_axes_B = axes;
-  v.thrusters.thrust_N = thrust;
-  v.chaser_port_BG_m = w.ports.chaser_port_BG_m;
-  v.target_port_H_m = w.ports.target_port_T_m;
-  v.wheel_max_torque_Nm = wheel_torque;
-  v.wheel_inertia_kgm2 = wheel_inertia;
-  v.wheel_max_speed_rad_s = wheel_speed;
-
-  const ConfigNode pwm = gnc.child("pwm");
-  g.pwm.step_s = w.step_s;
-  g.pwm.period_s = pwm.number("period_s", Range::above(0.0, limits::kMaxDuration_s));
-  g.pwm.min_on_s = pwm.number("min_on_s", limits::time_s());
-  {
-    const double steps = g.pwm.period_s / w.step_s;
-    if (std::abs(steps - std::round(steps)) > 1e-9)
-      pwm.fail("period_s", "must be a whole number of sim.step_s");
-    if (g.pwm.min_on_s >= g.pwm.period_s) pwm.fail("min_on_s", "must be < gnc.pwm.period_s");
-    const double ratio = g.pwm.period_s / g.control_period_s;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9)
-      pwm.fail("period_s", "must be a whole number of control periods");
-  }
-  const ConfigNode att = gnc.child("attitude");
-  g.attitude.law =
-      att.choice("law", {"lqr", "pid"}) == "pid" ? AttitudeLaw::kPid : AttitudeLaw::kLqr;
-  // PID tuning (thesis Eq. 2.64-2.65), all optional.
-  g.attitude.pid_natural_freq_rad_s =
-      att.number("pid_natural_freq_rad_s", g.attitude.pid_natural_freq_rad_s,
-                 limits::positive_angular_rate_rad_s());
-  g.attitude.pid_damping =
-      att.number("pid_damping", g.attitude.pid_damping, limits::positive_gain());
-  g.attitude.pid_integral_time_s =
-      att.number("pid_integral_time_s", g.attitude.pid_integral_time_s, limits::time_s());
-  g.attitude.J_B = c.inertia_B;
-  g.attitude.orbit_rate_rad_s = w0;
-  g.attitude.q_weight = att.number("q_weight", limits::positive_weight());
-  g.attitude.r_weight = att.number("r_weight", limits::positive_weight());
-  g.attitude.integral_weight = att.number("integral_weight", limits::weight());
-  g.attitude.integral_max_torque_Nm =
-      att.number("integral_max_torque_Nm", limits::positive_force_N());
-
-  if (const auto ref = att.optional_child("reference")) {
-    g.attitude_reference.camera_alignment = ref->boolean("camera_alignment", false);
-    g.attitude_reference.time_constant_s = ref->number(
-        "time_constant_s", g.attitude_reference.time_constant_s, limits::positive_time_s());
-    g.attitude_reference.max_range_m =
-        ref->number("max_range_m", g.attitude_reference.max_range_m, limits::positive_length_m());
-    g.attitude_reference.pointing_time_constant_s =
-        ref->number("pointing_time_constant_s", g.attitude_reference.pointing_time_constant_s,
-                    limits::positive_time_s());
-    g.attitude_reference.pointing_max_rate_deg_s =
-        ref->number("pointing_max_rate_deg_s", g.attitude_reference.pointing_max_rate_deg_s,
-                    Range::above(0.0, 1e4));
-  }
-
-  const ConfigNode desat = gnc.child("desaturation");
-  g.desaturation.start_fraction = desat.number("start_fraction", Range{0.0, 1.0, true, false});
-  g.desaturation.stop_fraction = desat.number("stop_fraction", Range{0.0, 1.0, false, true});
-  if (g.desaturation.stop_fraction >= g.desaturation.start_fraction) {
-    desat.fail("stop_fraction", "must be < gnc.desaturation.start_fraction");
-  }
-  g.desaturation.duty = desat.number("duty", Range{0.0, 1.0, true, false});
-  g.desaturation.translate_while_unloading = desat.boolean("translate_while_unloading");
-
-  g.plan = read_plan(gnc.child("plan"), g.pwm.period_s, s.world.orbit.rate_rad_s());
-  {
-    // The transfers' coast model follows the world the scenario flies in
-    // unless set (docs/gnc.md, "Coast prediction").
-    const ConfigNode plan = gnc.child("plan");
-    const bool nonlinear_world = s.world.truth == TruthModel::kNonlinear;
-    const std::string coast = plan.text("coast_prediction", nonlinear_world ? "orbit" : "cw");
-    if (coast != "cw" && coast != "orbit")
-      plan.fail("coast_prediction", "must be one of: cw, orbit");
-    g.plan.laws.coast_prediction = coast == "cw" ? CoastPrediction::kCw : CoastPrediction::kOrbit;
-  }
-  if (g.plan.docking_phase() < 0 && g.plan.phases.back().maneuver != Maneuver::kHold) {
-    // Without a docking leg the plan must end on a hold, or the last leg's
-    // guidance would have nothing to hand over to.
-    gnc.child("plan").fail("legs", "must end with a docking straight line or a leg with a hold");
-  }
-
-  g.navigation = read_navigation(gnc, s, filter_navigation);
-  // The filters propagate on the control ticks, where control and guidance
-  // read the solution.
-  g.navigation.propagation_period_s = g.control_period_s;
+  // The flight software's parameters: rvdgnc's reader on the same document
+  // (one code path; the keys it shares with the world were checked above).
+  s.gnc = read_flight_config(doc).gnc;
+  s.flight_part = flight_part_text(doc);
 
   doc.check_unused();
   s.resolved_yaml = doc.dump();

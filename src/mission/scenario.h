@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/config.h"
+#include "common/vehicle_design.h"
 #include "gnc/flight_software.h"
 #include "sim/world.h"
 
@@ -40,11 +41,15 @@ struct SafetyLimits {
 struct Scenario {
   std::string name;
   RunSettings run;
+  VehicleDesign design;  // the vehicle as designed: world and gnc start from it
   WorldParams world;
   GncParams gnc;
   DockingEnvelope envelope;
   SafetyLimits safety;
   std::string resolved_yaml;  // the tree as read, after overrides
+  // The flight software's part of it (gnc/config/flight_reader.h): what the
+  // link's handshake hashes.
+  std::string flight_part;
 };
 
 // Reads and validates a scenario file; every problem is a ConfigError.

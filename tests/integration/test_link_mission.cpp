@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "gnc/config/flight_reader.h"
 #include "gnc/housekeeping.h"
 #include "link/messages.h"
 #include "link/tcp.h"
@@ -108,8 +109,10 @@ TEST(LinkMission, TcpWithoutActuatorDelayRunsInLockstep) {
 }
 
 TEST(LinkMission, HandshakeRefusesAnotherScenario) {
+  // Another value of a key the flight software reads (docs/link.md,
+  // "Scenario identity").
   const Scenario sim = load_scenario(kNominal, {"sim.duration_s=5"});
-  const Scenario fsw = load_scenario(kNominal, {"sim.duration_s=6"});
+  const Scenario fsw = load_scenario(kNominal, {"sim.duration_s=5", "gnc.desaturation.duty=0.3"});
   link::TcpServer server(0);
   const auto dir = fresh_dir("mismatch");
   auto client = std::async(std::launch::async, [&] {
@@ -137,6 +140,29 @@ TEST(LinkMission, HandshakeRefusesAnotherScenario) {
         << e.what();
   }
   std::filesystem::remove_all(dir);
+}
+
+TEST(LinkMission, HandshakeIgnoresTheSimulatorsOwnKeys) {
+  // The identity hashes the flight software's part of the scenario only: a
+  // duration, a truth error or the docking envelope is the simulator's.
+  const Scenario sim = load_scenario(kNominal, {"sim.duration_s=2"});
+  const Scenario fsw =
+      load_scenario(kNominal, {"sim.duration_s=6", "docking.max_lateral_speed_mps=0.05",
+                               "actuators.rcs.errors.magnitude_random_sigma_N=0"});
+  EXPECT_EQ(link_identity(sim), link_identity(fsw));
+  EXPECT_NE(sim.resolved_yaml, fsw.resolved_yaml);
+  for (const char* set : {"sim.seed=2", "chaser.mass_kg=2900", "sensors.lidar.max_range_m=4000",
+                          "gnc.plan.hold_horizon_s=900"}) {
+    EXPECT_NE(link_identity(sim).scenario_hash,
+              link_identity(load_scenario(kNominal, {"sim.duration_s=2", set})).scenario_hash)
+        << set;
+  }
+  // rvdgnc's reader states the simulator's identity and flies the same
+  // parameters' log period.
+  const FlightConfig f = load_flight_config(kNominal, {"sim.duration_s=6"});
+  EXPECT_EQ(f.identity, link_identity(sim));
+  EXPECT_EQ(f.log_period_ticks, log_period_ticks(sim));
+  EXPECT_EQ(f.gnc.plan.phase_names(), sim.gnc.plan.phase_names());
 }
 
 // --- A fake flight software against the simulator ------------------------------

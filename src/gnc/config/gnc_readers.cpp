@@ -1,17 +1,28 @@
 // The flight software's part of a scenario: the navigation filters'
 // tunings and sensor knowledge (docs/navigation.md) and the mission plan
 // with its guidance laws (docs/guidance.md, docs/scenario.md).
+#include "gnc/config/gnc_readers.h"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "common/config_limits.h"
+#include "common/earth.h"
+#include "common/frames.h"
 #include "common/rotation.h"
-#include "mission/scenario_limits.h"
-#include "mission/scenario_readers.h"
+#include "gnc/config/flight_config.h"
 
-namespace rvd::scenario_io {
+namespace rvd {
 namespace {
+
+// Shortest text of a number for a message.
+std::string rate_number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
 
 // What the flight software knows of a range/bearing sensor: its mounting
 // and datasheet sigmas (noise and per-run bias combined), never the values
@@ -46,13 +57,13 @@ RangeBearingSensorModel range_bearing_knowledge(
 // gnc.navigation and the optional gnc.navigation_filter section: the
 // filters' tunings (defaults in docs/navigation.md) and the sensor knowledge
 // taken from the scenario's nominal sensor suite.
-NavigationParams read_navigation(const ConfigNode& gnc, const Scenario& s, bool filter) {
+NavigationParams read_navigation(const ConfigNode& gnc, const FlightContext& c, bool filter) {
   NavigationParams n;
   n.mode = filter ? NavigationMode::kFilter : NavigationMode::kIdeal;
-  n.step_s = s.world.step_s;
+  n.step_s = c.step_s;
   NavigationFilterParams& f = n.filter;
-  const SensorSuiteParams& sensors = s.world.sensors;
-  const bool nonlinear_world = s.world.truth == TruthModel::kNonlinear;
+  const SensorSuiteParams& sensors = c.sensors;
+  const bool nonlinear_world = c.nonlinear_world;
   const auto node = gnc.optional_child("navigation_filter");
   auto num = [&](const char* key, double fallback, Range r) {
     return node ? node->number(key, fallback, r) : fallback;
@@ -67,15 +78,14 @@ NavigationParams read_navigation(const ConfigNode& gnc, const Scenario& s, bool 
     node->fail("relative_dynamics", "must be one of: cw, nonlinear");
   }
   f.relative_dynamics = dyn == "cw" ? RelativeDynamics::kCw : RelativeDynamics::kNonlinear;
-  const bool j2 =
-      node ? node->boolean("orbit_j2", nonlinear_world && s.world.environment.gravity.j2_enabled)
-           : (nonlinear_world && s.world.environment.gravity.j2_enabled);
-  f.orbit.gravity.mu_m3_s2 = s.world.environment.gravity.mu_m3_s2;
-  f.orbit.gravity.radius_m = s.world.environment.gravity.equatorial_radius_m;
-  f.orbit.gravity.j2 = s.world.environment.gravity.j2;
+  const bool j2 = node ? node->boolean("orbit_j2", nonlinear_world && c.j2_enabled)
+                       : (nonlinear_world && c.j2_enabled);
+  f.orbit.gravity.mu_m3_s2 = kEarthMu_m3_s2;
+  f.orbit.gravity.radius_m = kEarthGravityRadius_m;
+  f.orbit.gravity.j2 = kEarthJ2;
   // The Earth's rotation axis at the epoch, from the Earth orientation model
   // the flight software also uses for GPS (ERFA).
-  f.orbit.gravity.set_pole(earth_rotation_at(epoch_from_utc(s.world.epoch_utc)).pole_N());
+  f.orbit.gravity.set_pole(earth_rotation_at(epoch_from_utc(c.epoch_utc)).pole_N());
   if (!j2) f.orbit.gravity.j2 = 0.0;
   const double gate = num("gate_probability", 0.9999, Range::between(0.0, 1.0));
   f.attitude.gate_probability = gate;
@@ -118,30 +128,30 @@ NavigationParams read_navigation(const ConfigNode& gnc, const Scenario& s, bool 
   f.initial_bias_sigma_rad_s =
       std::max(std::hypot(gyro.bias_sigma, gyro.bias_instability_sigma), 1e-7);
 
-  f.epoch = epoch_from_utc(s.world.epoch_utc);
-  f.com_BG_m = s.gnc.vehicle.com_BG_m;
+  f.epoch = epoch_from_utc(c.epoch_utc);
+  f.com_BG_m = c.design.com_BG_m;
   f.gps.position_sigma_m = std::max(sensors.gps.position_sigma_m, 0.01);
   f.gps.velocity_sigma_mps = std::max(sensors.gps.velocity_sigma_mps, 1e-4);
-  f.imu.delay_s = static_cast<double>(sensors.imu.timing.delay_ticks) * s.world.step_s;
+  f.imu.delay_s = static_cast<double>(sensors.imu.timing.delay_ticks) * c.step_s;
   const StarTrackerParams& st = sensors.star_tracker;
   f.star_tracker.q_SB = st.q_SB;
   f.star_tracker.sigma0_S_rad = st.noise_sigma0_rad.cwiseMax(Vec3::Constant(1e-6));
   f.star_tracker.rate_gain_S_s = st.noise_rate_gain_s;
   f.star_tracker.mounting_sigma_rad = st.mounting_error_sigma_rad;
-  f.star_tracker.delay_s = static_cast<double>(st.timing.delay_ticks) * s.world.step_s;
+  f.star_tracker.delay_s = static_cast<double>(st.timing.delay_ticks) * c.step_s;
   for (auto [model, p] :
        {std::pair{&f.radio_finder, &sensors.radio_finder}, std::pair{&f.lidar, &sensors.lidar}}) {
     *model = range_bearing_knowledge(p->position_BG_m, p->q_SB, p->min_range_m, p->max_range_m,
                                      p->noise_sigma_at_min_range, p->noise_sigma_at_max_range,
                                      p->bias_sigma_at_min_range, p->bias_sigma_at_max_range,
-                                     static_cast<double>(p->timing.delay_ticks) * s.world.step_s);
+                                     static_cast<double>(p->timing.delay_ticks) * c.step_s);
   }
   const CameraParams& cam = sensors.camera;
   f.camera = range_bearing_knowledge(
       cam.position_BG_m, cam.q_CB, cam.min_range_m, cam.max_position_range_m,
       cam.position_noise_sigma_at_min_range, cam.position_noise_sigma_at_max_range,
       cam.position_bias_sigma_at_min_range, cam.position_bias_sigma_at_max_range,
-      static_cast<double>(cam.timing.delay_ticks) * s.world.step_s);
+      static_cast<double>(cam.timing.delay_ticks) * c.step_s);
   f.camera_max_attitude_range_m = cam.max_attitude_range_m;
   if (filter && !sensors.enabled) {
     gnc.fail("navigation", "filter navigation needs the sensors (sensors.enabled: true)");
@@ -367,4 +377,130 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
   return p;
 }
 
-}  // namespace rvd::scenario_io
+// A rate whose period is a whole number of base steps (at least one); the
+// rate's range keeps the period within the longest run.
+double period_of_rate(const ConfigNode& node, const std::string& key, double step_s) {
+  const double rate = node.number(key, limits::rate_hz());
+  const double steps = 1.0 / (rate * step_s);
+  if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1.0) {
+    node.fail(key, "must make its period a whole number of sim.step_s (1 / (" +
+                       rate_number_text(rate) + " Hz x " + rate_number_text(step_s) +
+                       " s) = " + rate_number_text(steps) +
+                       " steps): choose a rate that divides 1 / sim.step_s = " +
+                       rate_number_text(1.0 / step_s) + " Hz");
+  }
+  return 1.0 / rate;
+}
+
+// "YYYY-MM-DDThh:mm:ss[.fff][Z]", UTC.
+UtcDateTime parse_utc(const ConfigNode& node, const std::string& key) {
+  const std::string text = node.text(key);
+  UtcDateTime u;
+  char tail[8] = {0};
+  const int n = std::sscanf(text.c_str(), "%d-%d-%dT%d:%d:%lf%7s", &u.year, &u.month, &u.day,
+                            &u.hour, &u.minute, &u.second, tail);
+  const bool tail_ok = n == 6 || (n == 7 && std::string(tail) == "Z");
+  if (!tail_ok || u.month < 1 || u.month > 12 || u.day < 1 || u.day > 31 || u.hour < 0 ||
+      u.hour > 23 || u.minute < 0 || u.minute > 59 || u.second < 0.0 || u.second >= 61.0) {
+    node.fail(key, "must be a UTC time like 2026-03-20T06:00:00Z (got '" + text + "')");
+  }
+  try {
+    epoch_from_utc(u);
+  } catch (const std::exception& e) {
+    node.fail(key, std::string("is not a usable epoch: ") + e.what());
+  }
+  return u;
+}
+
+GncParams read_gnc(const ConfigNode& gnc, const FlightContext& c) {
+  GncParams g;
+  const bool filter_navigation = gnc.choice("navigation", {"ideal", "filter"}) == "filter";
+  g.guidance_frame = gnc.choice("guidance_frame", {"curvilinear", "rectilinear"}) == "curvilinear"
+                         ? GuidanceFrame::kCurvilinear
+                         : GuidanceFrame::kRectilinear;
+  g.mu_m3_s2 = kEarthMu_m3_s2;
+  g.step_s = c.step_s;
+  g.control_period_s = period_of_rate(gnc, "control_rate_hz", c.step_s);
+  g.vehicle = vehicle_model(c.design);
+
+  const ConfigNode pwm = gnc.child("pwm");
+  g.pwm.step_s = c.step_s;
+  g.pwm.period_s = pwm.number("period_s", Range::above(0.0, limits::kMaxDuration_s));
+  g.pwm.min_on_s = pwm.number("min_on_s", limits::time_s());
+  {
+    const double steps = g.pwm.period_s / c.step_s;
+    if (std::abs(steps - std::round(steps)) > 1e-9)
+      pwm.fail("period_s", "must be a whole number of sim.step_s");
+    if (g.pwm.min_on_s >= g.pwm.period_s) pwm.fail("min_on_s", "must be < gnc.pwm.period_s");
+    const double ratio = g.pwm.period_s / g.control_period_s;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9)
+      pwm.fail("period_s", "must be a whole number of control periods");
+  }
+  const ConfigNode att = gnc.child("attitude");
+  g.attitude.law =
+      att.choice("law", {"lqr", "pid"}) == "pid" ? AttitudeLaw::kPid : AttitudeLaw::kLqr;
+  // PID tuning (thesis Eq. 2.64-2.65), all optional.
+  g.attitude.pid_natural_freq_rad_s =
+      att.number("pid_natural_freq_rad_s", g.attitude.pid_natural_freq_rad_s,
+                 limits::positive_angular_rate_rad_s());
+  g.attitude.pid_damping =
+      att.number("pid_damping", g.attitude.pid_damping, limits::positive_gain());
+  g.attitude.pid_integral_time_s =
+      att.number("pid_integral_time_s", g.attitude.pid_integral_time_s, limits::time_s());
+  g.attitude.J_B = c.design.inertia_B;
+  g.attitude.orbit_rate_rad_s = c.orbit_rate_rad_s;
+  g.attitude.q_weight = att.number("q_weight", limits::positive_weight());
+  g.attitude.r_weight = att.number("r_weight", limits::positive_weight());
+  g.attitude.integral_weight = att.number("integral_weight", limits::weight());
+  g.attitude.integral_max_torque_Nm =
+      att.number("integral_max_torque_Nm", limits::positive_force_N());
+
+  if (const auto ref = att.optional_child("reference")) {
+    g.attitude_reference.camera_alignment = ref->boolean("camera_alignment", false);
+    g.attitude_reference.time_constant_s = ref->number(
+        "time_constant_s", g.attitude_reference.time_constant_s, limits::positive_time_s());
+    g.attitude_reference.max_range_m =
+        ref->number("max_range_m", g.attitude_reference.max_range_m, limits::positive_length_m());
+    g.attitude_reference.pointing_time_constant_s =
+        ref->number("pointing_time_constant_s", g.attitude_reference.pointing_time_constant_s,
+                    limits::positive_time_s());
+    g.attitude_reference.pointing_max_rate_deg_s =
+        ref->number("pointing_max_rate_deg_s", g.attitude_reference.pointing_max_rate_deg_s,
+                    Range::above(0.0, 1e4));
+  }
+
+  const ConfigNode desat = gnc.child("desaturation");
+  g.desaturation.start_fraction = desat.number("start_fraction", Range{0.0, 1.0, true, false});
+  g.desaturation.stop_fraction = desat.number("stop_fraction", Range{0.0, 1.0, false, true});
+  if (g.desaturation.stop_fraction >= g.desaturation.start_fraction) {
+    desat.fail("stop_fraction", "must be < gnc.desaturation.start_fraction");
+  }
+  g.desaturation.duty = desat.number("duty", Range{0.0, 1.0, true, false});
+  g.desaturation.translate_while_unloading = desat.boolean("translate_while_unloading");
+
+  g.plan = read_plan(gnc.child("plan"), g.pwm.period_s, c.orbit_rate_rad_s);
+  {
+    // The transfers' coast model follows the world the scenario flies in
+    // unless set (docs/gnc.md, "Coast prediction").
+    const ConfigNode plan = gnc.child("plan");
+    const bool nonlinear_world = c.nonlinear_world;
+    const std::string coast = plan.text("coast_prediction", nonlinear_world ? "orbit" : "cw");
+    if (coast != "cw" && coast != "orbit")
+      plan.fail("coast_prediction", "must be one of: cw, orbit");
+    g.plan.laws.coast_prediction = coast == "cw" ? CoastPrediction::kCw : CoastPrediction::kOrbit;
+  }
+  if (g.plan.docking_phase() < 0 && g.plan.phases.back().maneuver != Maneuver::kHold) {
+    // Without a docking leg the plan must end on a hold, or the last leg's
+    // guidance would have nothing to hand over to.
+    gnc.child("plan").fail("legs", "must end with a docking straight line or a leg with a hold");
+  }
+
+  g.navigation = read_navigation(gnc, c, filter_navigation);
+  // The filters propagate on the control ticks, where control and guidance
+  // read the solution.
+  g.navigation.propagation_period_s = g.control_period_s;
+
+  return g;
+}
+
+}  // namespace rvd

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/csv_writer.h"
 #include "gnc/flight_software.h"
-#include "mission/csv_writer.h"
 
 namespace rvd {
 

@@ -1,4 +1,4 @@
-#include "mission/gnc_log.h"
+#include "gnc/host/gnc_log.h"
 
 namespace rvd {
 

@@ -1,6 +1,8 @@
 // The scenario's sensors section: the suite, its switches and errors, and
 // per-sensor overrides of the nominal parameters (docs/sensors.md,
 // docs/scenario.md).
+#include "common/sensor_params_reader.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,11 +10,10 @@
 #include <string>
 #include <utility>
 
+#include "common/config_limits.h"
 #include "common/rotation.h"
-#include "mission/scenario_limits.h"
-#include "mission/scenario_readers.h"
 
-namespace rvd::scenario_io {
+namespace rvd {
 namespace {
 
 // A base step that divides every nominal sensor timing (the rates of
@@ -277,4 +278,4 @@ void read_sensors(const ConfigNode& node, const ConfigNode& sim, double step_s,
   p.camera_faults = read_faults(node, "camera", step_s);
 }
 
-}  // namespace rvd::scenario_io
+}  // namespace rvd

@@ -1,0 +1,87 @@
+#include "gnc/host/flight_software_client.h"
+
+#include <optional>
+#include <string>
+
+#include "common/interrupt.h"
+#include "gnc/host/flight_software_host.h"
+#include "gnc/housekeeping.h"
+#include "link/packet_stream.h"
+
+namespace rvd {
+
+namespace {
+
+// Closing after an error: the peer may be gone already, so do not wait long.
+constexpr link::Millis kAbortWait{1000};
+
+}  // namespace
+
+Ticks run_flight_software_client(const FlightConfig& config, const GncClientOptions& o) {
+  const link::Handshake& identity = config.identity;
+  link::TcpConnection c = link::tcp_connect(o.host, o.port, o.link.connect_timeout);
+  link::PacketStreamWriter tx(link::PacketType::kTelecommand);
+  link::PacketStreamReader rx(link::flight_software_reader_config());
+  const link::Handshake theirs =
+      link::read_handshake(link::receive_packet(c, rx, o.link.timeout, "handshake"));
+  // Answer with our own identity first, so that on a mismatch the simulator
+  // reports it too, then check.
+  link::write_handshake(tx, identity);
+  c.send_all(tx.take(), o.link.timeout, "handshake answer");
+  link::check_handshake_match(theirs, identity);
+
+  FlightSoftwareHost host(config.gnc, config.log_period_ticks, o.output_dir);
+  link::SensorFrameAssembler assembler(identity.step_s);
+  Ticks steps = 0;
+  Ticks last_tick = 0;
+  try {
+    for (;;) {
+      // A signal that came while this side was busy (a wait it interrupts
+      // reports it itself, tcp.cpp).
+      if (o.stop_on_interrupt && interrupt_requested()) {
+        throw_if_interrupted("answering step " + std::to_string(steps));
+      }
+      const link::Packet p = link::receive_packet(c, rx, o.link.timeout,
+                                                  steps == 0 ? "the first step" : "the next step");
+      if (p.apid == link::apid::kBye) {
+        const link::Bye bye = link::read_bye(p);
+        if (bye.reason == link::ByeReason::kAborted) {
+          // The log is closed on its last whole row before the simulator
+          // sees this side close (it writes its summary after that).
+          host.abandon();
+          c.close_gracefully(o.link.timeout);
+          throw SimulatorAborted("the simulator aborted the run at tick " +
+                                 std::to_string(bye.final_tick));
+        }
+        host.finish(bye.final_tick);
+        rx.finish();
+        c.close_gracefully(o.link.timeout);
+        return steps;
+      }
+      const std::optional<SensorFrame> frame = assembler.add(p);
+      if (!frame) continue;
+      last_tick = frame->tick;
+      const GncAnswer a = host.step(*frame);
+      for (const GncEvent& e : a.events) {
+        std::string text = e.text;
+        if (text.size() > link::kMaxEventTextBytes) text.resize(link::kMaxEventTextBytes);
+        link::write_gnc_event(tx, link::GncEventMessage{frame->tick, text}, identity.step_s);
+      }
+      write_gnc_housekeeping(tx, a.telemetry, identity.step_s);
+      link::write_command_answer(tx, a.command, identity.step_s);
+      c.send_all(tx.pending(), o.link.timeout, "the answer");
+      tx.clear();
+      ++steps;
+    }
+  } catch (const Interrupted& e) {
+    // Stopped by a signal: the log ends on its last whole row, and the
+    // simulator reads an orderly end of the connection (not a reset).
+    host.abandon();
+    c.close_gracefully(kAbortWait);
+    throw Interrupted(e.signal(), "interrupted by " + signal_name(e.signal()) + " after tick " +
+                                      std::to_string(last_tick) + " (" + std::to_string(steps) +
+                                      " steps answered)");
+  }
+}
+
+}  // namespace rvd

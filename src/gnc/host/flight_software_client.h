@@ -1,0 +1,48 @@
+// The flight software's end of the link to the simulator (docs/link.md):
+// rvdgnc, and the thread of `rvdsim run --link tcp`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "common/error.h"
+#include "common/types.h"
+#include "gnc/config/flight_config.h"
+#include "link/tcp.h"
+
+namespace rvd {
+
+struct LinkOptions {
+  // Every wait for the peer once connected (handshake, each step's answer,
+  // the next step, the close).
+  link::Millis timeout{10000};
+  // The wait for the peer to connect (server) or to listen (client).
+  link::Millis connect_timeout{60000};
+};
+
+// Connects, answers the handshake with the configuration's identity and
+// stops if the simulator's differs, then answers every step until the bye.
+// gnc.csv (and nav.csv) go to output_dir (empty: none), which is never
+// cleared: the simulator owns the folder. Throws RuntimeError on any link
+// problem, SimulatorAborted when the simulator ends the run with an abort
+// bye, and Interrupted on a signal (when stop_on_interrupt).
+struct GncClientOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 0;
+  std::string output_dir;
+  LinkOptions link;
+  // rvdgnc stops on SIGINT/SIGTERM/SIGHUP (the simulator then sees the
+  // connection close). In the thread of `rvdsim run --link tcp` the
+  // simulator's side decides and ends the flight software with its bye.
+  bool stop_on_interrupt = true;
+};
+
+class SimulatorAborted : public RuntimeError {
+ public:
+  using RuntimeError::RuntimeError;
+};
+
+// Returns the number of steps answered.
+Ticks run_flight_software_client(const FlightConfig& config, const GncClientOptions& options);
+
+}  // namespace rvd
