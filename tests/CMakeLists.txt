@@ -208,3 +208,33 @@ add_test(NAME cli.fault_tolerance
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_tolerance.sh $<TARGET_FILE:rvdsim>
           $<TARGET_FILE:rvdgnc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.fault_tolerance PROPERTIES LABELS reliability TIMEOUT 300 RUN_SERIAL TRUE)
+
+# Layering (docs/architecture.md): the include rule holds in the build, and
+# the flight software's process holds no simulator code. Each library's
+# include directories (its own and those of what it links) are written at
+# generation; the test compiles one-line sources with them.
+set(layering_dir ${CMAKE_CURRENT_BINARY_DIR}/layering)
+foreach(lib rvd_common rvd_link rvd_sim rvd_gnc)
+  file(GENERATE OUTPUT ${layering_dir}/${lib}.includes
+    CONTENT "$<JOIN:$<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>,\n>\n")
+endforeach()
+set(includes_sh ${CMAKE_CURRENT_SOURCE_DIR}/layering/includes.sh ${CMAKE_CXX_COMPILER}
+    ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME layering.common_includes
+  COMMAND ${includes_sh} rvd_common ok:common/config.h no:link/messages.h no:sim/world.h
+          no:gnc/flight_software.h no:mission/scenario.h)
+add_test(NAME layering.link_includes
+  COMMAND ${includes_sh} rvd_link ok:link/messages.h ok:common/types.h no:gnc/housekeeping.h
+          no:sim/world.h no:mission/scenario.h)
+add_test(NAME layering.sim_includes
+  COMMAND ${includes_sh} rvd_sim ok:sim/world.h ok:link/frames.h no:gnc/flight_software.h
+          no:mission/scenario.h)
+add_test(NAME layering.gnc_includes
+  COMMAND ${includes_sh} rvd_gnc ok:gnc/flight_software.h ok:link/messages.h no:sim/world.h
+          no:sim/sensors/suite.h no:mission/scenario.h)
+add_test(NAME layering.rvdgnc_symbols
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/symbols.sh ${CMAKE_NM} $<TARGET_FILE:rvdgnc>
+          $<TARGET_FILE:rvd_sim> $<TARGET_FILE:rvd_gnc> $<TARGET_FILE:rvd_link>
+          $<TARGET_FILE:rvd_common> $<TARGET_OBJECTS:rvdgnc>)
+set_tests_properties(layering.common_includes layering.link_includes layering.sim_includes
+  layering.gnc_includes layering.rvdgnc_symbols PROPERTIES LABELS layering TIMEOUT 300)
