@@ -30,10 +30,18 @@ find_package(GeographicLib REQUIRED)
 
 # One static library per folder under src/. The dependency rule is the
 # architecture: gnc and sim depend on link and common, never on each other.
+# The build holds it: each library's include directory holds its own folder
+# only (build/include/rvd_gnc/gnc -> src/gnc), so "gnc/..." resolves for the
+# library itself and for what links it, and an include across the rule (a
+# "sim/..." in gnc) does not compile. What a library may include comes with
+# what it links.
 function(rvdsim_library name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(rvd_${name} STATIC ${sources})
-  target_include_directories(rvd_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/include/rvd_${name})
+  file(MAKE_DIRECTORY ${include_dir})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/${name} ${include_dir}/${name} SYMBOLIC)
+  target_include_directories(rvd_${name} PUBLIC ${include_dir})
 endfunction()
 
 rvdsim_library(common)
@@ -67,10 +75,11 @@ add_executable(rvdsim ${app_sources})
 target_link_libraries(rvdsim PRIVATE rvd_mission CLI11::CLI11)
 target_compile_definitions(rvdsim PRIVATE RVDSIM_DEFAULT_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
-# The flight software as its own process (docs/link.md). It links the mission
-# library for the scenario loader; it runs only the flight software.
+# The flight software as its own process (docs/link.md): the flight
+# software's library with its own configuration reader, the link and common;
+# no simulator code (tests/layering/symbols.sh checks it).
 add_executable(rvdgnc apps/rvdgnc/main.cpp)
-target_link_libraries(rvdgnc PRIVATE rvd_mission CLI11::CLI11)
+target_link_libraries(rvdgnc PRIVATE rvd_gnc rvd_link rvd_common CLI11::CLI11)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -30,7 +30,8 @@ function(rvdsim_test_suite name)
     PROPERTIES TIMEOUT 600 ENVIRONMENT TMPDIR=${RVDSIM_TEST_TMPDIR})
 endfunction()
 
-rvdsim_test_suite(common rvd_common)
+# test_cw.cpp checks the CW closed form against the truth integrator (sim).
+rvdsim_test_suite(common rvd_common rvd_sim)
 rvdsim_test_suite(link rvd_link)
 rvdsim_test_suite(sim rvd_sim)
 rvdsim_test_suite(gnc rvd_gnc)
@@ -217,3 +218,33 @@ add_test(NAME report.browser
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report)
 set_tests_properties(report.browser PROPERTIES LABELS report TIMEOUT 600 SKIP_RETURN_CODE 77
   ENVIRONMENT TMPDIR=${RVDSIM_TEST_TMPDIR})
+
+# Layering (docs/architecture.md): the include rule holds in the build, and
+# the flight software's process holds no simulator code. Each library's
+# include directories (its own and those of what it links) are written at
+# generation; the test compiles one-line sources with them.
+set(layering_dir ${CMAKE_CURRENT_BINARY_DIR}/layering)
+foreach(lib rvd_common rvd_link rvd_sim rvd_gnc)
+  file(GENERATE OUTPUT ${layering_dir}/${lib}.includes
+    CONTENT "$<JOIN:$<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>,\n>\n")
+endforeach()
+set(includes_sh ${CMAKE_CURRENT_SOURCE_DIR}/layering/includes.sh ${CMAKE_CXX_COMPILER}
+    ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME layering.common_includes
+  COMMAND ${includes_sh} rvd_common ok:common/config.h no:link/messages.h no:sim/world.h
+          no:gnc/flight_software.h no:mission/scenario.h)
+add_test(NAME layering.link_includes
+  COMMAND ${includes_sh} rvd_link ok:link/messages.h ok:common/types.h no:gnc/housekeeping.h
+          no:sim/world.h no:mission/scenario.h)
+add_test(NAME layering.sim_includes
+  COMMAND ${includes_sh} rvd_sim ok:sim/world.h ok:link/frames.h no:gnc/flight_software.h
+          no:mission/scenario.h)
+add_test(NAME layering.gnc_includes
+  COMMAND ${includes_sh} rvd_gnc ok:gnc/flight_software.h ok:link/messages.h no:sim/world.h
+          no:sim/sensors/suite.h no:mission/scenario.h)
+add_test(NAME layering.rvdgnc_symbols
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/symbols.sh ${CMAKE_NM} $<TARGET_FILE:rvdgnc>
+          $<TARGET_FILE:rvd_sim> $<TARGET_FILE:rvd_gnc> $<TARGET_FILE:rvd_link>
+          $<TARGET_FILE:rvd_common> $<TARGET_OBJECTS:rvdgnc>)
+set_tests_properties(layering.common_includes layering.link_includes layering.sim_includes
+  layering.gnc_includes layering.rvdgnc_symbols PROPERTIES LABELS layering TIMEOUT 300)
