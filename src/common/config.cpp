@@ -856,6 +856,11 @@ std::string ConfigNode::text(const std::string& key, const std::string& fallback
 
 std::string ConfigNode::choice(const std::string& key,
                                std::initializer_list<const char*> allowed) const {
+  return choice(key, std::vector<const char*>(allowed));
+}
+
+std::string ConfigNode::choice(const std::string& key,
+                               const std::vector<const char*>& allowed) const {
   const YAML::Node value = require(key);
   if (value.IsScalar()) {
     for (const char* word : allowed) {

@@ -116,6 +116,7 @@ class ConfigNode {
   std::string text(const std::string& key, const std::string& fallback) const;
   // One of the allowed words.
   std::string choice(const std::string& key, std::initializer_list<const char*> allowed) const;
+  std::string choice(const std::string& key, const std::vector<const char*>& allowed) const;
   std::string choice(const std::string& key, const std::string& fallback,
                      std::initializer_list<const char*> allowed) const;
 
