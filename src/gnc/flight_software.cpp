@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "common/cw.h"
 #include "common/error.h"
 #include "common/rotation.h"
-#include "gnc/guidance/coast_prediction.h"
 #include "gnc/guidance/curvilinear.h"
 
 namespace rvd {
@@ -23,130 +21,7 @@ Ticks ticks_of(double seconds, double step_s, const char* what) {
   return t;
 }
 
-Vec6 stack(const Vec3& r, const Vec3& v) {
-  Vec6 x;
-  x << r, v;
-  return x;
-}
-
 }  // namespace
-
-const char* maneuver_name(Maneuver m) {
-  switch (m) {
-    case Maneuver::kFreeDrift:
-      return "free_drift";
-    case Maneuver::kTangentialTransfer:
-      return "tangential_transfer";
-    case Maneuver::kRadialTransfer:
-      return "radial_transfer";
-    case Maneuver::kHohmann:
-      return "hohmann";
-    case Maneuver::kRadialBoost:
-      return "radial_boost";
-    case Maneuver::kFlyAround:
-      return "fly_around";
-    case Maneuver::kCwTransfer:
-      return "cw_transfer";
-    case Maneuver::kStraightLine:
-      return "straight_line";
-    case Maneuver::kHold:
-      return "hold";
-  }
-  return "unknown";
-}
-
-const char* guidance_law_name(GuidanceLaw law) {
-  switch (law) {
-    case GuidanceLaw::kNone:
-      return "none";
-    case GuidanceLaw::kContinuousLambert:
-      return "continuous_lambert";
-    case GuidanceLaw::kModifiedZemZev:
-      return "modified_zemzev";
-    case GuidanceLaw::kLqr:
-      return "lqr";
-    case GuidanceLaw::kRelativeLambert:
-      return "relative_lambert";
-    case GuidanceLaw::kStraightLine:
-      return "straight_line";
-    case GuidanceLaw::kZemZev:
-      return "zemzev";
-    case GuidanceLaw::kApn:
-      return "apn";
-    case GuidanceLaw::kGlideslope:
-      return "glideslope";
-  }
-  return "unknown";
-}
-
-int MissionPlan::docking_phase() const {
-  for (std::size_t i = 0; i < phases.size(); ++i) {
-    if (phases[i].maneuver == Maneuver::kStraightLine && phases[i].docking) {
-      return static_cast<int>(i);
-    }
-  }
-  return -1;
-}
-
-std::vector<std::string> MissionPlan::phase_names() const {
-  std::vector<std::string> names;
-  for (const PlanPhase& p : phases) names.push_back(p.name);
-  return names;
-}
-
-bool vbar_travel(const PlanPhase& next, double dz, double* travel_m) {
-  switch (next.maneuver) {
-    case Maneuver::kTangentialTransfer:
-      // Constant V-bar thrust over N orbits from a drift orbit to rest
-      // (Eq. 3.8): 3 pi / 2 N dz along V-bar (Eq. 3.9 with the drift).
-      *travel_m = 1.5 * kPi * next.duration_orbits * dz;
-      return true;
-    case Maneuver::kHohmann:
-      // Half an orbit on the transfer ellipse (Eq. 3.6-3.7): 3 pi / 4 dz.
-      *travel_m = 0.75 * kPi * dz;
-      return true;
-    default:
-      return false;
-  }
-}
-
-ReferenceLeg reference_for(const PlanPhase& ph, const Vec6& x, double w) {
-  ReferenceLeg leg;
-  const Vec6 target = stack(ph.target_H_m, Vec3::Zero());
-  if (ph.maneuver == Maneuver::kHold) {
-    leg.start = target;  // the hold point at rest, no thrust
-    return leg;
-  }
-  const Vec3& r_f = ph.target_H_m;
-  switch (ph.maneuver) {
-    case Maneuver::kTangentialTransfer: {
-      // From the drift orbit at the altitude reached, 3 pi / 2 N dz behind
-      // the end point (the waypoint S1 of the thesis' plan).
-      const double z0 = x[2];
-      leg.start << r_f.x() - 1.5 * kPi * ph.duration_orbits * (z0 - r_f.z()), r_f.y(), z0,
-          1.5 * w * z0, 0.0, 0.0;
-      break;
-    }
-    case Maneuver::kRadialTransfer:
-      // From rest on the end point's V-bar line, where the chaser is.
-      leg.start << x[0], r_f.y(), r_f.z(), 0.0, 0.0, 0.0;
-      break;
-    default:
-      leg.start = x;
-      break;
-  }
-  // Out of plane the reference keeps the chaser's own motion: a constant
-  // H-bar thrust over whole orbits moves nothing (the block is singular), so
-  // an H-bar offset at the start of a transfer is left to the hold after it.
-  leg.start[1] = x[1];
-  leg.start[4] = x[4];
-  leg.duration_s = ph.duration_orbits * 2.0 * kPi / w;
-  // The constant acceleration that takes the start to the end point at rest:
-  // exact for the thesis' legs (it is Eq. 3.8 / 3.14 there, see the tests),
-  // least squares otherwise (Eq. 2.54).
-  leg.gamma = continuous_lambert_accel(leg.start, target, w, leg.duration_s, 1);
-  return leg;
-}
 
 FlightSoftware::FlightSoftware(const GncParams& params)
     : params_(params),
@@ -155,6 +30,7 @@ FlightSoftware::FlightSoftware(const GncParams& params)
       pwm_(params.pwm),
       pwm_period_ticks_(ticks_of(params.pwm.period_s, params.step_s, "pwm.period_s")),
       control_period_ticks_(ticks_of(params.control_period_s, params.step_s, "control period")),
+      manager_(params.plan, law_setup(), params.pwm.period_s),
       navigation_(params.navigation),
       wheel_distribution_(params.vehicle.wheel_axes_B) {
   if (wheel_distribution_.count() > kMaxWheels) {
@@ -171,57 +47,18 @@ FlightSoftware::FlightSoftware(const GncParams& params)
 }
 
 std::vector<GncEvent> FlightSoftware::take_events() {
-  std::vector<GncEvent> out;
-  out.swap(events_);
-  return out;
+  return events_.take();
 }
 
-void FlightSoftware::event(const std::string& text) {
-  events_.push_back({telemetry_.tick, text});
-}
-
-void FlightSoftware::enter(Phase p, double t, const std::string& why) {
-  const MissionPlan& plan = params_.plan;
-  event(std::string("phase ") + current().name + " -> " + plan.phases[p].name + ": " + why);
-  telemetry_.phase = p;
-  phase_start_s_ = t;
-  const PlanPhase& ph = current();
-  const double period = 2.0 * kPi / w_;
-  transfer_end_s_ = t + ph.duration_orbits * period;
-  transfer_target_ = stack(ph.target_H_m, Vec3::Zero());
-  line_start_H_ = x_est_.head<3>();
-  lambert_accel_.setZero();
-  if (ph.law == GuidanceLaw::kRelativeLambert && ph.maneuver != Maneuver::kHold) {
-    plan_relative_lambert(t);
-  }
-  // The tracking laws fly about a reference built now (Eq. 2.15-2.20); the
-  // LQR gain is solved for the current orbital rate (the thesis' off-line
-  // gain, once per leg). The Lambert-type law in pieces keeps its design
-  // thrust (Eq. 3.8 / 3.14) from the same reference.
-  if (ph.law == GuidanceLaw::kModifiedZemZev || ph.law == GuidanceLaw::kLqr ||
-      ph.law == GuidanceLaw::kContinuousLambert) {
-    reference_ = reference_for(ph, x_guidance_, w_);
-  }
-  if (ph.law == GuidanceLaw::kLqr) lqr_.emplace(w_, plan.laws.lqr);
-  approach_started_ = false;
-  if (ph.docking && ph.law != GuidanceLaw::kStraightLine) start_approach(t, x_est_);
-}
-
-void FlightSoftware::start_approach(double t, const Vec6& x_hill) {
-  // The final-approach laws plan from where the chaser is: at the start of
-  // the docking leg, and again when it comes back inside the approach cone
-  // (outside it the straight-line law holds the advance and brings it back).
-  const PlanLawParams& laws = params_.plan.laws;
-  const PlanPhase& ph = current();
-  const Vec3 dock = docking_point_H();
-  approach_started_ = true;
-  approach_start_s_ = t;
-  hop_target_ = zem_zev_hop_target(x_hill, dock, laws.zemzev_approach.hop_s, ph.approach);
-  hop_end_s_ = t + laws.zemzev_approach.hop_s;
-  if (ph.law == GuidanceLaw::kGlideslope) {
-    glideslope_ = plan_glideslope(x_hill.head<3>(), dock, laws.glideslope.initial_speed_mps,
-                                  laws.glideslope.final_speed_mps, laws.glideslope.segments);
-  }
+LawSetup FlightSoftware::law_setup() const {
+  LawSetup s;
+  s.laws = params_.plan.laws;
+  s.docking_point_H = docking_point_H();
+  s.pwm_period_s = params_.pwm.period_s;
+  s.gravity = params_.navigation.filter.orbit.gravity;
+  s.frame = params_.guidance_frame;
+  s.mu_m3_s2 = params_.mu_m3_s2;
+  return s;
 }
 
 Vec3 FlightSoftware::docking_point_H() const {
@@ -231,152 +68,9 @@ Vec3 FlightSoftware::docking_point_H() const {
   return v.target_port_H_m - (v.chaser_port_BG_m - v.com_BG_m);
 }
 
-void FlightSoftware::update_flight_manager(double t, const Vec6& x, const Vec6& x_hill) {
-  const MissionPlan& plan = params_.plan;
-  const PlanPhase& ph = current();
-  const int next = telemetry_.phase + 1;
-  const bool has_next = next < static_cast<int>(plan.phases.size());
-  const double in_phase = t - phase_start_s_;
-  auto inside = [&](const Vec6& s) {
-    return (s.head<3>() - ph.target_H_m).norm() < ph.position_tol_m &&
-           s.tail<3>().norm() < ph.speed_tol_mps;
-  };
-  switch (ph.maneuver) {
-    case Maneuver::kFreeDrift: {
-      if (!has_next) break;
-      // S1 is where the next transfer must start, recomputed every cycle
-      // from the current altitude (thesis §2.2.3).
-      const PlanPhase& to = plan.phases[next];
-      double travel = 0.0;
-      if (vbar_travel(to, x[2] - to.target_H_m.z(), &travel)) {
-        telemetry_.s1_x_m = to.target_H_m.x() - travel;
-        if (to.law == GuidanceLaw::kRelativeLambert) {
-          // The finite departure arc is centred on the impulse point: start
-          // it half its length early, that much drift (1.5 w z per second)
-          // before S1. Its length: the impulse w dz / 4 of Eq. 3.6 at the
-          // planned acceleration (on this leg the solved arc has that length
-          // in the CW model; the re-solved arcs absorb any difference).
-          const double a = plan.laws.relative_lambert.plan_accel_fraction * pair_accel();
-          const double tau1 = 0.25 * w_ * std::abs(x[2] - to.target_H_m.z()) / a;
-          telemetry_.s1_x_m -= 1.5 * w_ * x[2] * 0.5 * tau1;
-        }
-        if (in_phase >= ph.min_duration_s && x[0] >= telemetry_.s1_x_m) {
-          enter(next, t, "reached S1");
-        }
-      } else if (in_phase >= ph.min_duration_s) {
-        enter(next, t, "drift time elapsed");
-      }
-      break;
-    }
-    case Maneuver::kTangentialTransfer:
-    case Maneuver::kRadialTransfer:
-    case Maneuver::kHohmann:
-    case Maneuver::kRadialBoost:
-    case Maneuver::kFlyAround:
-    case Maneuver::kCwTransfer: {
-      // The relative Lambert law's finite burns, re-solved every period.
-      if (ph.law == GuidanceLaw::kRelativeLambert) update_relative_lambert(t, x);
-      if (!has_next || t < transfer_end_s_) break;
-      if (ph.law != GuidanceLaw::kRelativeLambert) {
-        enter(next, t, "transfer time elapsed");
-      } else if (x.tail<3>().cwiseAbs().maxCoeff() < pair_accel() * params_.pwm.period_s) {
-        // The arrival impulse is flown to rest (within one period's thrust).
-        enter(next, t, "arrival impulse flown");
-      } else if (t >= transfer_end_s_ + 0.25 * 2.0 * kPi / w_) {
-        enter(next, t, "arrival impulse time-out, not at rest");
-      }
-      break;
-    }
-    case Maneuver::kHold:
-      if (!has_next) break;
-      if (in_phase >= ph.hold_min_s && inside(x)) {
-        enter(next, t, "held inside tolerances");
-      } else if (in_phase >= ph.hold_max_s) {
-        enter(next, t, "hold time-out, tolerances not met");
-      }
-      break;
-    case Maneuver::kStraightLine: {
-      if (!ph.docking) {
-        if (has_next && inside(x_hill)) enter(next, t, "end of the line reached");
-        break;
-      }
-      const Vec3 dock = docking_point_H();
-      const double d = dock.x() - x_hill[0];
-      const double lateral = Eigen::Vector2d(x_hill[1] - dock.y(), x_hill[2] - dock.z()).norm();
-      const bool in_cone = inside_approach_cone(d, lateral, ph.approach);
-      if (in_cone != telemetry_.inside_cone) {
-        event(in_cone ? "back inside the approach cone"
-                      : "outside the approach cone: V-bar advance held");
-      }
-      if (ph.law != GuidanceLaw::kStraightLine) {
-        if (!approach_started_ || (in_cone && !telemetry_.inside_cone)) start_approach(t, x_hill);
-        // ZEM/ZEV: the next hop once this one's time is up.
-        const double hop_s = plan.laws.zemzev_approach.hop_s;
-        if (ph.law == GuidanceLaw::kZemZev && t >= hop_end_s_ - 1e-9) {
-          hop_target_ = zem_zev_hop_target(x_hill, dock, hop_s, ph.approach);
-          hop_end_s_ = t + hop_s;
-        }
-      }
-      telemetry_.inside_cone = in_cone;
-      break;
-    }
-  }
-}
-
 double FlightSoftware::pair_accel() const {
   // One thruster pair per axis: what each impulse is flown with.
   return 2.0 * params_.vehicle.thrusters.thrust_N / telemetry_.mass_est_kg;
-}
-
-void FlightSoftware::plan_relative_lambert(double t) {
-  // The two impulses of Eq. 2.32-2.40 need 1000-1600 s each with one
-  // thruster pair (0.7-0.8 m/s at 6.7e-4 m/s^2), a third to a half of the
-  // half-orbit transfer: flown as stretched impulses the transfer misses by
-  // kilometres. They are planned instead as two constant-thrust arcs centred
-  // on the impulse times, at a fraction of the pair's thrust
-  // (finite_burn_lambert); the leg lasts the impulse separation plus half of
-  // each arc. In plane only: H-bar is held apart (guidance_accel).
-  const RelativeLambertGuidanceParams& p = params_.plan.laws.relative_lambert;
-  const PlanPhase& ph = current();
-  Vec6 in_plane = x_guidance_;
-  in_plane[1] = 0.0;
-  in_plane[4] = 0.0;
-  Vec3 r_f = ph.target_H_m;
-  r_f.y() = 0.0;
-  const double separation = ph.duration_orbits * 2.0 * kPi / w_;
-  lambert_plan_ = finite_burn_lambert(in_plane, r_f, w_, separation,
-                                      p.plan_accel_fraction * pair_accel(), p.lambert);
-  lambert_stage_ = 0;
-  transfer_end_s_ = t + lambert_plan_.duration_s;
-  const double tau2 = lambert_plan_.arrival.end_s - lambert_plan_.arrival.start_s;
-  char buf[160];
-  std::snprintf(buf, sizeof buf,
-                "relative Lambert: finite burns of %.0f s and %.0f s, transfer %.0f s",
-                lambert_plan_.departure.end_s, tau2, lambert_plan_.duration_s);
-  event(buf);
-}
-
-void FlightSoftware::update_relative_lambert(double t, const Vec6& x) {
-  // Re-solved every period from the current estimate (in plane) with the
-  // time left (finite_burn_lambert_accel); the flight manager ends the leg
-  // once the arrival velocity is reached after the transfer time.
-  const RelativeLambertGuidanceParams& p = params_.plan.laws.relative_lambert;
-  const double t_leg = t - phase_start_s_;
-  const int stage = t_leg < lambert_plan_.departure.end_s   ? 0
-                    : t_leg < lambert_plan_.arrival.start_s ? 1
-                                                            : 2;
-  if (stage != lambert_stage_) {
-    event(stage == 1 ? "relative Lambert: departure burn ended, coasting"
-                     : "relative Lambert: arrival burn started");
-    lambert_stage_ = stage;
-  }
-  Vec6 in_plane = x;
-  in_plane[1] = 0.0;  // H-bar: see guidance_accel
-  in_plane[4] = 0.0;
-  Vec3 r_f = current().target_H_m;
-  r_f.y() = 0.0;
-  lambert_accel_ =
-      finite_burn_lambert_accel(in_plane, r_f, w_, lambert_plan_, t_leg, pair_accel(), p);
 }
 
 void FlightSoftware::update_pointing_reference(const NavSolution& nav) {
@@ -421,95 +115,11 @@ void FlightSoftware::update_pointing_reference(const NavSolution& nav) {
   point_rate_ = phi * (move / angle) / dt;
 }
 
-Vec6 FlightSoftware::orbit_coast_end(double t, double t_go, const Vec6& x_hill) const {
-  const NavSolution& nav = telemetry_.nav;
-  const EarthGravity& gravity = params_.navigation.filter.orbit.gravity;
-  // The target's estimate is that of the last frame rebuild (at most one
-  // filter period old): brought to now, then both coast to the leg's end.
-  const Vec6 rv_T = coast_inertial(nav.rv_TN_N, t - nav.target_time_s, gravity, kCoastStepS);
-  const Vec6 end_H = predict_coast_relative(rv_T, x_hill, t_go, gravity, kCoastStepS);
-  if (params_.guidance_frame != GuidanceFrame::kCurvilinear) return end_H;
-  // The same radius as the state's own conversion: target, state and coast
-  // in one set of coordinates.
-  return curvilinear_from_rectilinear(end_H, std::cbrt(params_.mu_m3_s2 / (w_ * w_)));
-}
-
-Vec3 FlightSoftware::guidance_accel(double t, const Vec6& x, const Vec6& x_hill) const {
-  const MissionPlan& plan = params_.plan;
-  const PlanLawParams& laws = plan.laws;
-  const PlanPhase& ph = current();
-  const double t_leg = t - phase_start_s_;
-  if (ph.maneuver == Maneuver::kStraightLine) {
-    if (!ph.docking) {
-      return straight_line_to_point_accel(x_hill, line_start_H_, ph.target_H_m, w_, ph.approach);
-    }
-    const Vec3 dock = docking_point_H();
-    // Outside the approach cone every final-approach law hands over to the
-    // straight-line law, which holds the V-bar advance and drives the chaser
-    // back onto the axis (the cone rule of §3.1.2).
-    if (ph.law == GuidanceLaw::kStraightLine || !telemetry_.inside_cone) {
-      return straight_line_accel(x_hill, dock, w_, ph.approach);
-    }
-    switch (ph.law) {
-      case GuidanceLaw::kZemZev: {
-        ZemZevParams zp;
-        zp.min_t_go_s = laws.zemzev_approach.min_t_go_s;
-        return zem_zev_accel(x_hill, hop_target_, w_, hop_end_s_ - t, zp);
-      }
-      case GuidanceLaw::kApn:
-        return apn_approach_accel(x_hill, dock, w_, laws.apn, ph.approach);
-      case GuidanceLaw::kGlideslope:
-        return glideslope_approach_accel(glideslope_, x_hill, w_, t - approach_start_s_,
-                                         params_.pwm.period_s, laws.glideslope.min_t_go_s);
-      default:
-        return Vec3::Zero();
-    }
-  }
-  const bool hold = ph.maneuver == Maneuver::kHold;
-  switch (ph.law) {
-    case GuidanceLaw::kNone:
-    case GuidanceLaw::kStraightLine:
-    case GuidanceLaw::kZemZev:
-    case GuidanceLaw::kApn:
-    case GuidanceLaw::kGlideslope:
-      return Vec3::Zero();
-    case GuidanceLaw::kContinuousLambert: {
-      if (hold) return continuous_lambert_accel(x, transfer_target_, w_, laws.hold_horizon_s);
-      const double t_go = transfer_end_s_ - t;
-      if (t_go <= ph.coast_s) return Vec3::Zero();
-      const int segments = ph.lambert_segments > 0 ? ph.lambert_segments : laws.lambert_segments;
-      const NavSolution& nav = telemetry_.nav;
-      if (laws.coast_prediction == CoastPrediction::kOrbit && nav.target_inertial_valid) {
-        return continuous_lambert_accel_from_coast(x, orbit_coast_end(t, t_go, x_hill),
-                                                   transfer_target_, w_, t_go, segments,
-                                                   laws.hold_horizon_s, reference_.gamma);
-      }
-      return continuous_lambert_accel(x, transfer_target_, w_, t_go, segments, laws.hold_horizon_s,
-                                      reference_.gamma);
-    }
-    case GuidanceLaw::kModifiedZemZev:
-      return modified_zem_zev_accel(x, reference_, w_, t_leg, laws.zemzev);
-    case GuidanceLaw::kLqr:
-      return lqr_->accel(x, reference_, t_leg);
-    case GuidanceLaw::kRelativeLambert: {
-      // In plane: the two-impulse CW transfer re-solved every period
-      // (Eq. 2.32-2.40). H-bar is held by the Lambert-type law over the hold
-      // horizon instead: at half an orbit the out-of-plane block is singular
-      // (y(T/2) = -y0 whatever y'0), so a navigation error in y could not be
-      // corrected by the departure impulse.
-      // This cycle's impulse (update_relative_lambert), flown over one period.
-      Vec3 a = lambert_accel_;
-      a.y() = continuous_lambert_accel(x, transfer_target_, w_, laws.hold_horizon_s).y();
-      return a;
-    }
-  }
-  return Vec3::Zero();
-}
-
 CommandFrame FlightSoftware::step(const SensorFrame& frame) {
   const Ticks tick = frame.tick;
   const double t = frame.time_s;
   telemetry_.tick = tick;
+  events_.set_tick(tick);
   const VehicleModel& vehicle = params_.vehicle;
 
   // Navigation: the estimates guidance and control work on.
@@ -557,9 +167,18 @@ CommandFrame FlightSoftware::step(const SensorFrame& frame) {
     const bool curved = params_.guidance_frame == GuidanceFrame::kCurvilinear;
     const double radius = std::cbrt(params_.mu_m3_s2 / (w_ * w_));
     const Vec6 x_guidance = curved ? curvilinear_from_rectilinear(x_est_, radius) : x_est_;
-    x_guidance_ = x_guidance;
-    update_flight_manager(t, x_guidance, x_est_);
-    const Vec3 a = guidance_accel(t, x_guidance, x_est_);
+    ManagerInput in;
+    in.t = t;
+    in.x = x_guidance;
+    in.x_hill = x_est_;
+    in.w = w_;
+    in.pair_accel = pair_accel();
+    in.nav = &telemetry_.nav;
+    manager_.update(in, events_);
+    telemetry_.phase = manager_.phase();
+    telemetry_.s1_x_m = manager_.s1_x_m();
+    telemetry_.inside_cone = manager_.inside_cone();
+    const Vec3 a = manager_.guidance_accel(in);
     const bool in_hill = current().maneuver == Maneuver::kStraightLine;
     telemetry_.accel_cmd_H =
         (curved && !in_hill) ? hill_accel_from_curvilinear(a, x_est_, radius) : a;

@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "common/line_file.h"
+#include "gnc/guidance/law_registry.h"
 
 namespace rvd {
 namespace {
@@ -46,14 +47,20 @@ bool accuracy(const PlanPhase& ph, const PhaseRecord& r, double* dr, double* dv)
 
 }  // namespace
 
+// The transfer laws and the final-approach laws of the registry.
 const std::vector<std::string>& comparable_laws() {
-  static const std::vector<std::string> laws = {"continuous_lambert", "modified_zemzev", "lqr",
-                                                "relative_lambert"};
+  static const std::vector<std::string> laws = [] {
+    const std::vector<const char*> names = guidance_law_names(kTransferLegs);
+    return std::vector<std::string>(names.begin(), names.end());
+  }();
   return laws;
 }
 
 const std::vector<std::string>& comparable_approach_laws() {
-  static const std::vector<std::string> laws = {"straight_line", "zemzev", "apn", "glideslope"};
+  static const std::vector<std::string> laws = [] {
+    const std::vector<const char*> names = guidance_law_names(kDockingLegs);
+    return std::vector<std::string>(names.begin(), names.end());
+  }();
   return laws;
 }
 
@@ -81,11 +88,12 @@ std::vector<std::string> law_overrides(const Scenario& s, const std::string& law
   }
   std::vector<std::string> o;
   const bool impulsive = law == "relative_lambert";
-  const bool tracking = law == "modified_zemzev" || law == "lqr";
+  // The holds take the law if it flies holds, the Lambert-type law if not.
+  const bool holds = (find_guidance_law(law)->legs & kHoldLegs) != 0;
   for (const PlanPhase& ph : s.gnc.plan.phases) {
     const std::string leg = "gnc.plan.legs." + std::to_string(ph.leg) + ".";
     if (ph.maneuver == Maneuver::kHold) {
-      o.push_back(leg + "hold.guidance=" + (tracking ? law : std::string("continuous_lambert")));
+      o.push_back(leg + "hold.guidance=" + (holds ? law : std::string("continuous_lambert")));
       continue;
     }
     if (!is_transfer(ph.maneuver)) continue;

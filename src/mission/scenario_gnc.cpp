@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/rotation.h"
+#include "gnc/guidance/law_registry.h"
 #include "mission/scenario_limits.h"
 #include "mission/scenario_readers.h"
 
@@ -167,18 +168,10 @@ StraightLineParams read_approach(const ConfigNode& appr) {
   return a;
 }
 
-GuidanceLaw read_law(const ConfigNode& n, const std::string& key,
-                     std::initializer_list<const char*> allowed) {
-  const std::string law = n.choice(key, allowed);
-  if (law == "continuous_lambert") return GuidanceLaw::kContinuousLambert;
-  if (law == "modified_zemzev") return GuidanceLaw::kModifiedZemZev;
-  if (law == "lqr") return GuidanceLaw::kLqr;
-  if (law == "relative_lambert") return GuidanceLaw::kRelativeLambert;
-  if (law == "straight_line") return GuidanceLaw::kStraightLine;
-  if (law == "zemzev") return GuidanceLaw::kZemZev;
-  if (law == "apn") return GuidanceLaw::kApn;
-  if (law == "glideslope") return GuidanceLaw::kGlideslope;
-  return GuidanceLaw::kNone;
+// The laws that may fly `legs`, in the registry's order (the error message
+// lists them).
+GuidanceLawId read_law(const ConfigNode& n, const std::string& key, unsigned legs) {
+  return find_guidance_law(n.choice(key, guidance_law_names(legs)))->id;
 }
 
 // Tunings of the final-approach laws (docs/guidance.md, "Final-approach laws").
@@ -273,9 +266,8 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
       ph.docking = leg.boolean("docking");
       // The final-approach laws fly the docking leg only (they end in
       // contact, not on a point at rest).
-      ph.law = ph.docking
-                   ? read_law(leg, "guidance", {"straight_line", "zemzev", "apn", "glideslope"})
-                   : read_law(leg, "guidance", {"straight_line"});
+      ph.law = ph.docking ? read_law(leg, "guidance", kDockingLegs)
+                          : read_law(leg, "guidance", kLineLegs);
       if (!ph.docking) {
         ph.target_H_m = leg.vec3("to_H_m", limits::position_m());
         ph.position_tol_m = leg.number("position_tol_m", limits::positive_length_m());
@@ -292,8 +284,7 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
                     : m == "fly_around"        ? Maneuver::kFlyAround
                                                : Maneuver::kCwTransfer;
       ph.target_H_m = leg.vec3("to_H_m", limits::position_m());
-      ph.law = read_law(leg, "guidance",
-                        {"continuous_lambert", "modified_zemzev", "lqr", "relative_lambert"});
+      ph.law = read_law(leg, "guidance", kTransferLegs);
       const bool impulsive =
           ph.maneuver == Maneuver::kHohmann || ph.maneuver == Maneuver::kRadialBoost;
       // The two-impulse legs of §3.1.1 take half an orbit (Eq. 3.6, 3.10).
@@ -313,10 +304,10 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
       }
       ph.coast_s = leg.number("coast_s", 0.0, limits::time_s());
       ph.lambert_segments = static_cast<int>(leg.integer("lambert_segments", 0, 0, 64));
-      if (ph.lambert_segments > 0 && ph.law != GuidanceLaw::kContinuousLambert) {
+      if (ph.lambert_segments > 0 && ph.law != GuidanceLawId::kContinuousLambert) {
         leg.fail("lambert_segments", "applies to guidance: continuous_lambert only");
       }
-      if (ph.law == GuidanceLaw::kRelativeLambert && !impulsive) {
+      if (ph.law == GuidanceLawId::kRelativeLambert && !impulsive) {
         // In plane the CW two-point problem is singular at whole orbits: the
         // altitude cannot change (z(T) = z0 whatever the departure velocity).
         const double n = ph.duration_orbits;
@@ -343,7 +334,7 @@ MissionPlan read_plan(const ConfigNode& plan, double guidance_period_s, double w
       h.name = hold->text("name");
       h.leg = static_cast<int>(i);
       h.maneuver = Maneuver::kHold;
-      h.law = read_law(*hold, "guidance", {"continuous_lambert", "modified_zemzev", "lqr"});
+      h.law = read_law(*hold, "guidance", kHoldLegs);
       h.target_H_m = end;
       h.hold_min_s = hold->number("min_s", limits::time_s());
       h.hold_max_s = hold->number("max_s", Range::above(0.0, limits::kMaxTime_s));

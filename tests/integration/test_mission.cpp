@@ -625,7 +625,7 @@ ApproachRun fly_approach_with(const std::string& law) {
   const int dock = run.scenario.gnc.plan.docking_phase();
   EXPECT_EQ(guidance_law_name(run.scenario.gnc.plan.phases[dock].law), law);
   // The transfers keep the scenario's law.
-  EXPECT_EQ(run.scenario.gnc.plan.phases[1].law, GuidanceLaw::kContinuousLambert);
+  EXPECT_EQ(run.scenario.gnc.plan.phases[1].law, GuidanceLawId::kContinuousLambert);
   run.result = run_mission(run.scenario, {});
   return run;
 }
@@ -672,7 +672,7 @@ TEST(ApproachLaws, TuningsAreValidatedWithTheirPlace) {
   EXPECT_EQ(s.gnc.plan.laws.zemzev_approach.hop_s, 300.0);
   EXPECT_EQ(s.gnc.plan.laws.apn.gain, 4.0);
   EXPECT_EQ(s.gnc.plan.laws.glideslope.segments, 20);
-  EXPECT_EQ(s.gnc.plan.phases.back().law, GuidanceLaw::kGlideslope);
+  EXPECT_EQ(s.gnc.plan.phases.back().law, GuidanceLawId::kGlideslope);
   auto message = [](const std::vector<std::string>& o) {
     try {
       load_scenario(kNominal, o);
@@ -694,7 +694,7 @@ TEST(ApproachLaws, TuningsAreValidatedWithTheirPlace) {
   EXPECT_NE(message({"gnc.plan.legs.1.guidance=apn"}).find("gnc.plan.legs[1].guidance"),
             std::string::npos);
   // The nominal plan keeps the straight line.
-  EXPECT_EQ(load_scenario(kNominal, {}).gnc.plan.phases.back().law, GuidanceLaw::kStraightLine);
+  EXPECT_EQ(load_scenario(kNominal, {}).gnc.plan.phases.back().law, GuidanceLawId::kStraightLine);
 }
 
 TEST(ApproachLaws, CompareMapsApproachLawsOnTheDockingLegOnly) {
