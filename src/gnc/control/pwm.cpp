@@ -72,6 +72,12 @@ void PwmModulator::start_cycle(Ticks cycle_start,
   cycle_start_ = cycle_start;
 }
 
+void PwmModulator::start_allocated_cycle(Ticks cycle_start,
+                                         std::array<double, kThrusterCount> on_time_s) {
+  for (double& t_on : on_time_s) t_on = pwm_on_time(t_on, params_.period_s, params_);
+  start_cycle(cycle_start, on_time_s);
+}
+
 std::array<bool, kThrusterCount> PwmModulator::valves(Ticks tick) const {
   // Eq. 2.78 with a strict bound: open for exactly n steps, ticks
   // cycle_start .. cycle_start + n - 1. The printed "<=" would open every

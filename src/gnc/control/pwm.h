@@ -27,6 +27,11 @@ class PwmModulator {
 
   // Start a cycle at tick `cycle_start` with the given on-times [s].
   void start_cycle(Ticks cycle_start, const std::array<double, kThrusterCount>& on_time_s);
+  // Start a cycle from the allocator's on-times (gnc/control/allocation.h):
+  // each is taken as the duty |F_req| / F_max of its thrusters times the
+  // period, and Eq. 2.76-2.77 (pwm_on_time) applied to it here, the one
+  // place of the on-time rule, before start_cycle.
+  void start_allocated_cycle(Ticks cycle_start, std::array<double, kThrusterCount> on_time_s);
   // Eq. 2.78 valve states for the given tick.
   std::array<bool, kThrusterCount> valves(Ticks tick) const;
   // Ticks per cycle.
