@@ -101,20 +101,8 @@ std::string printable(const std::string& text, std::size_t max_chars) {
   throw ConfigError(message + printable(problem, 400));
 }
 
-// Shortest text that reads back as the same double; integral values are
-// written without an exponent so bounds like 100000 stay readable.
 std::string format_number(double v) {
-  if (v == 0.0) return "0";  // also folds -0
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (std::isnan(v)) return "nan";
-  char buf[64];
-  std::to_chars_result res;
-  if (v == std::floor(v) && std::fabs(v) < 1e16) {
-    res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
-  } else {
-    res = std::to_chars(buf, buf + sizeof buf, v);
-  }
-  return std::string(buf, res.ptr);
+  return shortest_number_text(v);
 }
 
 // What a value looked like, for "(got ...)". Kept to one short line so the
@@ -581,45 +569,6 @@ YAML::Node empty_like(const YAML::Node& like) {
   return copy;
 }
 
-// One step of an override key path: "legs" or "2" from "legs.2", or an
-// explicit "[2]" (bracketed steps must index a list).
-struct PathStep {
-  std::string text;
-  bool bracketed = false;
-};
-
-std::optional<std::vector<PathStep>> split_key_path(const std::string& key) {
-  std::vector<PathStep> steps;
-  std::size_t i = 0;
-  const std::size_t n = key.size();
-  while (i < n) {
-    if (key[i] == '[') {
-      const auto close = key.find(']', i);
-      if (close == std::string::npos || close == i + 1) return std::nullopt;
-      const std::string index = key.substr(i + 1, close - i - 1);
-      for (char c : index) {
-        if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
-      }
-      steps.push_back({index, true});
-      i = close + 1;
-    } else {
-      const auto end = key.find_first_of(".[", i);
-      const std::size_t stop = end == std::string::npos ? n : end;
-      if (stop == i) return std::nullopt;  // empty name: "a..b", ".a"
-      steps.push_back({key.substr(i, stop - i), false});
-      i = stop;
-    }
-    if (i < n && key[i] == '.') {
-      ++i;
-      if (i == n) return std::nullopt;  // trailing dot
-    } else if (i < n && key[i] != '[') {
-      return std::nullopt;  // junk after "]"
-    }
-  }
-  if (steps.empty()) return std::nullopt;
-  return steps;
-}
-
 std::optional<std::size_t> index_of(const std::string& text) {
   if (text.empty()) return std::nullopt;
   std::size_t value = 0;
@@ -1024,7 +973,7 @@ std::string override_origin(const std::string& assignment) {
 class OverrideWriter {
  public:
   OverrideWriter(const std::string& origin, const std::string& key,
-                 const std::vector<PathStep>& steps, const YAML::Node& value)
+                 const std::vector<KeyPathStep>& steps, const YAML::Node& value)
       : origin_(origin), key_(key), steps_(steps), value_(value) {}
 
   // The new root (a mapping).
@@ -1041,7 +990,7 @@ class OverrideWriter {
   // A copy of `container` (a mapping or list at `path`) with step i of the
   // key path and everything below it replaced.
   YAML::Node rebuilt(const YAML::Node& container, std::size_t i, const std::string& path) {
-    const PathStep& step = steps_[i];
+    const KeyPathStep& step = steps_[i];
     YAML::Node copy = empty_like(container);
     if (container.IsSequence()) {
       const auto index = index_of(step.text);
@@ -1097,7 +1046,7 @@ class OverrideWriter {
 
   const std::string& origin_;
   const std::string& key_;
-  const std::vector<PathStep>& steps_;
+  const std::vector<KeyPathStep>& steps_;
   const YAML::Node& value_;
   std::string path_;
   std::vector<std::string> created_;
@@ -1116,7 +1065,7 @@ void ConfigDocument::apply_override(const std::string& assignment) {
     throw ConfigError(origin + ": the key path is " + std::to_string(key.size()) +
                       " characters long; at most " + std::to_string(config_limits::kKeyPathChars));
   }
-  const auto steps = split_key_path(key);
+  const auto steps = parse_key_path(key);
   if (!steps) throw ConfigError(origin + ": '" + printable(key, 80) + "' is not a valid key path");
   if (steps->size() > config_limits::kKeyPathSteps) {
     throw ConfigError(origin + ": the key path has " + std::to_string(steps->size()) +
@@ -1191,6 +1140,81 @@ std::string ConfigDocument::dump() const {
   emit(out, tree_);
   if (!out.good()) return YAML::Dump(tree_) + "\n";
   return std::string(out.c_str()) + "\n";
+}
+
+// ------------------------------------------------------------- key paths
+
+std::optional<std::vector<KeyPathStep>> parse_key_path(const std::string& key) {
+  std::vector<KeyPathStep> steps;
+  std::size_t i = 0;
+  const std::size_t n = key.size();
+  while (i < n) {
+    if (key[i] == '[') {
+      const auto close = key.find(']', i);
+      if (close == std::string::npos || close == i + 1) return std::nullopt;
+      const std::string index = key.substr(i + 1, close - i - 1);
+      for (char c : index) {
+        if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
+      }
+      steps.push_back({index, true});
+      i = close + 1;
+    } else {
+      const auto end = key.find_first_of(".[", i);
+      const std::size_t stop = end == std::string::npos ? n : end;
+      if (stop == i) return std::nullopt;  // empty name: "a..b", ".a"
+      steps.push_back({key.substr(i, stop - i), false});
+      i = stop;
+    }
+    if (i < n && key[i] == '.') {
+      ++i;
+      if (i == n) return std::nullopt;  // trailing dot
+    } else if (i < n && key[i] != '[') {
+      return std::nullopt;  // junk after "]"
+    }
+  }
+  if (steps.empty()) return std::nullopt;
+  return steps;
+}
+
+YAML::Node find_key_path(const YAML::Node& root, const std::string& path) {
+  const auto steps = parse_key_path(path);
+  if (!steps) return YAML::Node();
+  YAML::Node cur;
+  cur.reset(root);
+  for (const KeyPathStep& step : *steps) {
+    const YAML::Node& c = cur;
+    YAML::Node next;
+    const bool digits = std::all_of(step.text.begin(), step.text.end(), [](char ch) {
+      return std::isdigit(static_cast<unsigned char>(ch));
+    });
+    if (c.IsSequence() && (step.bracketed || digits)) {
+      const auto k = index_of(step.text);
+      if (!k || *k >= c.size()) return YAML::Node();
+      next.reset(c[*k]);
+    } else if (c.IsMap() && !step.bracketed) {
+      const auto entry = find_entry(c, step.text);
+      if (!entry) return YAML::Node();
+      next.reset(entry->value);
+    } else {
+      return YAML::Node();
+    }
+    cur.reset(next);
+  }
+  return cur;
+}
+
+std::string shortest_number_text(double v, double fixed_below) {
+  if (v == 0.0) return "0";  // also folds -0
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  std::to_chars_result res;
+  if (v == std::floor(v) && std::fabs(v) < fixed_below) {
+    res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+  } else {
+    res = std::to_chars(buf, buf + sizeof buf, v);
+  }
+  return std::string(buf, res.ptr);
 }
 
 }  // namespace rvd

@@ -78,6 +78,30 @@ inline constexpr std::size_t kKeyPathChars = 256;          // --set key path
 inline constexpr std::size_t kKeyPathSteps = 32;           // --set key path levels
 }  // namespace config_limits
 
+// Key paths: "sim.step_s", "plan.legs[2].duration_s" (or "plan.legs.2..."),
+// the syntax of --set overrides and of a campaign's dispersion paths, parsed
+// here only.
+//
+// One step: a key name, or a list index written "[2]" (a bracketed step
+// must index a list; a bare step of digits indexes a list too, or names a
+// key of a mapping).
+struct KeyPathStep {
+  std::string text;
+  bool bracketed = false;
+};
+// The steps of a key path; nullopt when it is not one (an empty step as in
+// "a..b" or ".a", a trailing dot, "[]", "[x]", anything after "]" but "."
+// or "[").
+std::optional<std::vector<KeyPathStep>> parse_key_path(const std::string& path);
+// The node at a key path of a tree; an undefined node when the path is not
+// valid or leads nowhere.
+YAML::Node find_key_path(const YAML::Node& root, const std::string& path);
+
+// Shortest text that reads back as the same double ("0" for -0, "inf",
+// "nan"); whole numbers of magnitude below fixed_below without an exponent,
+// so bounds like 100000 stay readable.
+std::string shortest_number_text(double v, double fixed_below = 1e16);
+
 class ConfigDocument;
 
 class ConfigNode {

@@ -28,6 +28,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/config.h"
 #include "common/error.h"
 #include "common/interrupt.h"
 #include "common/line_file.h"
@@ -41,18 +42,9 @@ namespace fs = std::filesystem;
 
 constexpr const char* kClasses[] = {"orbital", "configuration", "actuators", "sensors", "buffers"};
 
-// Shortest text that reads back as the same double; whole numbers without
-// an exponent (an integer key accepts them).
+// Whole numbers below 1e15 without an exponent (an integer key accepts them).
 std::string number_text(double v) {
-  if (v == 0.0) return "0";
-  char buf[64];
-  std::to_chars_result res;
-  if (v == std::floor(v) && std::fabs(v) < 1e15) {
-    res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
-  } else {
-    res = std::to_chars(buf, buf + sizeof buf, v);
-  }
-  return std::string(buf, res.ptr);
+  return shortest_number_text(v, 1e15);
 }
 
 double normal_cdf(double x) {
@@ -125,51 +117,6 @@ ScalarDistribution read_length(const ConfigNode& parent, const std::string& key)
   }
   if (d.min < 0.0) n.fail("min", "must be >= 0");
   return d;
-}
-
-// Value at a key path ("a.b[2].c") of a tree, or a null node.
-YAML::Node node_at(const YAML::Node& root, const std::string& path) {
-  YAML::Node cur;
-  cur.reset(root);
-  std::size_t i = 0;
-  while (i < path.size()) {
-    std::string step;
-    bool index = false;
-    if (path[i] == '[') {
-      const auto close = path.find(']', i);
-      if (close == std::string::npos) return YAML::Node();
-      step = path.substr(i + 1, close - i - 1);
-      index = true;
-      i = close + 1;
-    } else {
-      const auto end = path.find_first_of(".[", i);
-      const std::size_t stop = end == std::string::npos ? path.size() : end;
-      step = path.substr(i, stop - i);
-      i = stop;
-    }
-    if (i < path.size() && path[i] == '.') ++i;
-    const YAML::Node& c = cur;
-    YAML::Node next;
-    if (c.IsSequence() && (index || std::all_of(step.begin(), step.end(), ::isdigit))) {
-      const std::size_t k = std::stoul(step);
-      if (k >= c.size()) return YAML::Node();
-      next.reset(c[k]);
-    } else if (c.IsMap() && !index) {
-      bool found = false;
-      for (auto it = c.begin(); it != c.end(); ++it) {
-        if (it->first.IsScalar() && it->first.Scalar() == step) {
-          next.reset(it->second);
-          found = true;
-          break;
-        }
-      }
-      if (!found) return YAML::Node();
-    } else {
-      return YAML::Node();
-    }
-    cur.reset(next);
-  }
-  return cur;
 }
 
 std::optional<double> scalar_number(const YAML::Node& n) {
@@ -337,7 +284,7 @@ Campaign load_campaign(const std::string& file,
   const ConfigDocument sdoc = ConfigDocument::load(c.scenario_file, c.overrides);
   const YAML::Node tree = YAML::Load(sdoc.dump());
   for (Dispersion& d : c.dispersions) {
-    const std::vector<double> nominal = numbers_of(node_at(tree, d.path));
+    const std::vector<double> nominal = numbers_of(find_key_path(tree, d.path));
     d.nominal = nominal;
     auto bad = [&](const std::string& why) {
       throw ConfigError(d.where + ": dispersion of " + d.path + ": " + why);
