@@ -48,6 +48,14 @@ class FlightManager {
   const GuidanceLaw& law() const { return *law_; }
 
  private:
+  // The end rule of each kind of phase (thesis §3.1.1-3.1.2).
+  void update_drift(const ManagerInput& in, GncEventLog& events);
+  void update_transfer(const ManagerInput& in, GncEventLog& events);
+  void update_hold(const ManagerInput& in, GncEventLog& events);
+  void update_line(const ManagerInput& in, GncEventLog& events);
+  bool has_next() const;
+  // Inside the current phase's position and speed tolerances of its end point.
+  bool inside_tolerances(const Vec6& s) const;
   void enter(Phase p, const ManagerInput& in, const std::string& why, GncEventLog& events);
   GuidanceContext context(const ManagerInput& in) const;
   void build_law();
