@@ -23,7 +23,7 @@ std::vector<std::string> names(unsigned legs) {
 }
 
 TEST(LawRegistry, NamesAndIdsRoundTrip) {
-  ASSERT_EQ(guidance_laws().size(), 8u);
+  ASSERT_EQ(guidance_laws().size(), 9u);
   for (const GuidanceLawEntry& e : guidance_laws()) {
     ASSERT_NE(find_guidance_law(e.name), nullptr) << e.name;
     EXPECT_EQ(find_guidance_law(e.name)->id, e.id);
@@ -40,8 +40,8 @@ TEST(LawRegistry, ListsPerLegAreTheScenarioReadersInOrder) {
   // The scenario reader's error messages list these, in this order.
   using V = std::vector<std::string>;
   EXPECT_EQ(names(kTransferLegs),
-            (V{"continuous_lambert", "modified_zemzev", "lqr", "relative_lambert"}));
-  EXPECT_EQ(names(kHoldLegs), (V{"continuous_lambert", "modified_zemzev", "lqr"}));
+            (V{"continuous_lambert", "modified_zemzev", "lqr", "relative_lambert", "pd_tracking"}));
+  EXPECT_EQ(names(kHoldLegs), (V{"continuous_lambert", "modified_zemzev", "lqr", "pd_tracking"}));
   EXPECT_EQ(names(kLineLegs), (V{"straight_line"}));
   EXPECT_EQ(names(kDockingLegs), (V{"straight_line", "zemzev", "apn", "glideslope"}));
 }
@@ -143,6 +143,10 @@ TEST(LawRegistry, ModifiedZemZevFliesACwTransfer) {
 
 TEST(LawRegistry, LqrFliesACwTransfer) {
   expect_transfer_ends_at_rest(GuidanceLawId::kLqr, 0.01, 1e-4);
+}
+
+TEST(LawRegistry, PdTrackingFliesACwTransfer) {
+  expect_transfer_ends_at_rest(GuidanceLawId::kPdTracking, 0.01, 1e-4);
 }
 
 }  // namespace

@@ -153,6 +153,8 @@ TEST(OptionalNumericKeys, RefuseInfinitiesAndHugeValuesAtTheirOwnKey) {
       "gnc.attitude.reference.pointing_max_rate_deg_s",
       "gnc.plan.laws.modified_zemzev.prediction_horizon_s",
       "gnc.plan.laws.lqr.r_diag[]",
+      "gnc.plan.laws.pd_tracking.natural_frequency_rad_s",
+      "gnc.plan.laws.pd_tracking.damping_ratio",
       "gnc.plan.laws.relative_lambert.min_t_go_s",
       "gnc.plan.laws.relative_lambert.plan_accel_fraction",
       "gnc.plan.laws.relative_lambert.correction_deadband_mps",
@@ -445,6 +447,21 @@ TEST(ScenarioDerived, ATransferShorterThanAGuidancePeriod) {
   EXPECT_EQ(load_error({"gnc.plan.legs.1.duration_orbits=1e-6"}),
             "--set gnc.plan.legs.1.duration_orbits=1e-6: gnc.plan.legs[1].duration_orbits makes "
             "the leg shorter than one guidance period (gnc.pwm.period_s = 1 s)");
+}
+
+TEST(ScenarioDerived, PdTrackingGainsOutsideTheStableRange) {
+  const std::string key = "gnc.plan.laws.pd_tracking.natural_frequency_rad_s";
+  EXPECT_EQ(load_error({key + "=1e-3"}),
+            "--set " + key + "=1e-3: " + key +
+                " must be above sqrt(3) w = 0.00192 rad/s (below it the radial error diverges "
+                "under the CW tidal term)");
+  EXPECT_EQ(load_error({key + "=0.6"}),
+            "--set " + key + "=0.6: " + key +
+                " must be at most 0.5 / guidance period = 0.5 rad/s (the law is sampled once a "
+                "period)");
+  EXPECT_EQ(load_error({"gnc.plan.laws.pd_tracking.damping_ratio=0"}),
+            "--set gnc.plan.laws.pd_tracking.damping_ratio=0: "
+            "gnc.plan.laws.pd_tracking.damping_ratio must be in (0, 1000000] (got 0)");
 }
 
 }  // namespace

@@ -219,6 +219,28 @@ void read_approach_laws(const ConfigNode& laws, double guidance_period_s, double
   }
 }
 
+// gnc.plan.laws.pd_tracking (docs/guidance.md, "PD tracking"): the in-plane
+// CW error dynamics are stable only for omega_n^2 > 3 w^2, and the sampled
+// law (the command held over a guidance period) needs omega_n dt well below 1.
+void read_pd_tracking(const ConfigNode& d, double guidance_period_s, double w, PlanLawParams& l) {
+  PdTrackingParams& p = l.pd_tracking;
+  p.natural_frequency_rad_s = d.number("natural_frequency_rad_s", p.natural_frequency_rad_s,
+                                       limits::positive_angular_rate_rad_s());
+  p.damping_ratio = d.number("damping_ratio", p.damping_ratio, limits::positive_gain());
+  char limit[32];
+  if (p.natural_frequency_rad_s <= std::sqrt(3.0) * w) {
+    std::snprintf(limit, sizeof limit, "%.3g", std::sqrt(3.0) * w);
+    d.fail("natural_frequency_rad_s",
+           std::string("must be above sqrt(3) w = ") + limit +
+               " rad/s (below it the radial error diverges under the CW tidal term)");
+  }
+  if (p.natural_frequency_rad_s * guidance_period_s > 0.5) {
+    std::snprintf(limit, sizeof limit, "%.3g", 0.5 / guidance_period_s);
+    d.fail("natural_frequency_rad_s", std::string("must be at most 0.5 / guidance period = ") +
+                                          limit + " rad/s (the law is sampled once a period)");
+  }
+}
+
 void read_laws(const ConfigNode& plan, double guidance_period_s, double w, PlanLawParams& l) {
   l.lambert_segments = static_cast<int>(plan.integer("lambert_segments", 1, 1, 64));
   l.hold_horizon_s = plan.number("hold_horizon_s", limits::positive_time_s());
@@ -238,6 +260,8 @@ void read_laws(const ConfigNode& plan, double guidance_period_s, double w, PlanL
     l.lqr.r_diag = q->vec3("r_diag", l.lqr.r_diag, limits::positive_weight());
     l.lqr.feedforward = q->boolean("feedforward", l.lqr.feedforward);
   }
+  if (const auto d = laws->optional_child("pd_tracking"))
+    read_pd_tracking(*d, guidance_period_s, w, l);
   if (const auto r = laws->optional_child("relative_lambert")) {
     l.relative_lambert.min_t_go_s =
         r->number("min_t_go_s", l.relative_lambert.min_t_go_s, limits::time_s());

@@ -7,6 +7,7 @@
 #include "gnc/guidance/laws/glideslope_law.h"
 #include "gnc/guidance/laws/lqr_law.h"
 #include "gnc/guidance/laws/modified_zemzev_law.h"
+#include "gnc/guidance/laws/pd_tracking_law.h"
 #include "gnc/guidance/laws/relative_lambert_law.h"
 #include "gnc/guidance/laws/straight_line_law.h"
 #include "gnc/guidance/laws/zemzev_hop_law.h"
@@ -21,7 +22,7 @@ std::unique_ptr<GuidanceLaw> make(const LawSetup& setup) {
 
 // The order is that of the valid-name lists in the scenario reader's error
 // messages (tested): transfers and holds first, then the final approach.
-const std::array<GuidanceLawEntry, 8> kLaws = {{
+const std::array<GuidanceLawEntry, 9> kLaws = {{
     {GuidanceLawId::kContinuousLambert, "continuous_lambert", kTransferLegs | kHoldLegs,
      make<ContinuousLambertLaw>},  // Eq. 2.41-2.57
     {GuidanceLawId::kModifiedZemZev, "modified_zemzev", kTransferLegs | kHoldLegs,
@@ -29,6 +30,8 @@ const std::array<GuidanceLawEntry, 8> kLaws = {{
     {GuidanceLawId::kLqr, "lqr", kTransferLegs | kHoldLegs, make<LqrLaw>},  // Eq. 2.26-2.31
     {GuidanceLawId::kRelativeLambert, "relative_lambert", kTransferLegs,
      make<RelativeLambertLaw>},  // Eq. 2.32-2.40
+    {GuidanceLawId::kPdTracking, "pd_tracking", kTransferLegs | kHoldLegs,
+     make<PdTrackingLaw>},  // gnc/guidance/pd_tracking.h
     {GuidanceLawId::kStraightLine, "straight_line", kLineLegs | kDockingLegs,
      make<StraightLineLaw>},                                                        // §3.1.2
     {GuidanceLawId::kZemZev, "zemzev", kDockingLegs, make<ZemZevHopLaw>},           // Eq. 2.5-2.9

@@ -10,6 +10,7 @@
 #include "gnc/guidance/approach.h"
 #include "gnc/guidance/guidance.h"
 #include "gnc/guidance/lqr.h"
+#include "gnc/guidance/pd_tracking.h"
 #include "gnc/guidance/relative_lambert.h"
 #include "gnc/guidance/zemzev.h"
 
@@ -50,6 +51,8 @@ enum class GuidanceLawId {
   kZemZev,      // classical ZEM/ZEV in fixed-time hops, Eq. 2.5-2.9
   kApn,         // augmented proportional navigation with a closing-speed loop, Eq. 2.1-2.4
   kGlideslope,  // Hablani's glideslope, Eq. 2.10-2.11
+  // Transfers and holds (added after the thesis' laws):
+  kPdTracking,  // PD tracking of the leg's reference (gnc/guidance/pd_tracking.h)
 };
 
 struct PlanPhase {
@@ -103,6 +106,7 @@ struct PlanLawParams {
   double hold_horizon_s = 400.0;  // rolling horizon of the Lambert-type hold (and of H-bar)
   ModifiedZemZevParams zemzev;
   LqrGuidanceParams lqr;
+  PdTrackingParams pd_tracking;
   RelativeLambertGuidanceParams relative_lambert;
   ZemZevApproachParams zemzev_approach;
   ApnApproachParams apn;
@@ -118,7 +122,7 @@ struct MissionPlan {
 };
 
 // The constant-thrust reference a leg is flown about by the tracking laws
-// (modified ZEM/ZEV, LQR), built at the start of the leg from the estimated
+// (modified ZEM/ZEV, LQR, PD tracking), built at the start of the leg from the estimated
 // state x there (guidance coordinates): for the thesis' continuous
 // transfers, the waypoint-to-waypoint profile of Eq. 2.15-2.20, starting at
 // the ideal start point (the altitude reached, the position the transfer
