@@ -3,6 +3,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "common/frames.h"
 #include "common/rotation.h"
@@ -223,8 +224,9 @@ Scenario read_scenario(const ConfigDocument& doc) {
 
   // The flight software's parameters: rvdgnc's reader on the same document
   // (one code path; the keys it shares with the world were checked above).
-  s.gnc = read_flight_config(doc).gnc;
-  s.flight_part = flight_part_text(doc);
+  FlightConfig flight = read_flight_config(doc);
+  s.gnc = std::move(flight.gnc);
+  s.flight_part = std::move(flight.flight_part);
 
   doc.check_unused();
   s.resolved_yaml = doc.dump();

@@ -3,6 +3,8 @@
 // in the link's handshake (docs/link.md).
 #pragma once
 
+#include <string>
+
 #include "common/types.h"
 #include "common/vehicle_design.h"
 #include "gnc/flight_software.h"
@@ -14,6 +16,7 @@ struct FlightConfig {
   GncParams gnc;
   Ticks log_period_ticks = 1;  // steps between gnc.csv rows
   link::Handshake identity;
+  std::string flight_part;  // the text the identity hashes (flight_part_text)
 };
 
 // What the flight software believes of the vehicle: its design.

@@ -73,7 +73,8 @@ FlightConfig read_flight_config(const ConfigDocument& doc) {
   FlightConfig f;
   f.gnc = read_gnc(root.child("gnc"), c);
   f.log_period_ticks = static_cast<Ticks>(std::llround(1.0 / (log_rate_hz * c.step_s)));
-  f.identity = flight_identity(doc.file(), flight_part_text(doc), c.step_s, seed);
+  f.flight_part = flight_part_text(doc);
+  f.identity = flight_identity(doc.file(), f.flight_part, c.step_s, seed);
   return f;
 }
 
