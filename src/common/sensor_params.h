@@ -51,7 +51,7 @@ struct SensorFaults {
 };
 
 // Digital output of a sensor channel: a signed word of `bits` bits spanning
-// +-full_scale (thesis Eq. 3.83-3.86, ERRATA: the word length is a
+// +-full_scale (thesis Eq. 3.83-3.86, docs/thesis-corrections.md: the word length is a
 // parameter). bits = 0 means no quantisation; full_scale = +inf means no
 // saturation (only with bits = 0).
 struct AdcParams {

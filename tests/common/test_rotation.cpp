@@ -102,7 +102,7 @@ TEST(RotationTest, ElementaryRotationsArePassive) {
   // Concrete case: after turning the frame +90 deg about z, A's y axis is the
   // new x axis.
   EXPECT_LT((dcm_axis_z(kPi / 2) * Vec3::UnitY() - Vec3::UnitX()).norm(), kRoundoff);
-  // The y case is the one the thesis misprints (ERRATA, Eq. 3.23-3.24).
+  // The y case is the one the thesis misprints (docs/thesis-corrections.md, Eq. 3.23-3.24).
   Mat3 pitch;
   const double c = std::cos(0.4), s = std::sin(0.4);
   pitch << c, 0, -s, 0, 1, 0, s, 0, c;

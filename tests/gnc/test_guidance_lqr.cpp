@@ -57,7 +57,7 @@ TEST(LqrGuidance, StateMatrixIsTheCwModelWithTheCorrectedHbarRow) {
        {state(Vec3(1, 0, 0), Vec3::Zero()), state(Vec3(-800, 40, 300), Vec3(0.3, -0.2, 0.1))}) {
     EXPECT_LT((a * x - cw_derivative(x, kW, Vec3::Zero())).norm(), 1e-15 * (1 + x.norm()));
   }
-  EXPECT_EQ(a(4, 1), -kW * kW);  // the thesis prints +w^2 (ERRATA, Eq. 2.28)
+  EXPECT_EQ(a(4, 1), -kW * kW);  // the thesis prints +w^2 (docs/thesis-corrections.md, Eq. 2.28)
   // Its exponential is the CW transition matrix: over 1 s the series to
   // fourth order leaves terms of order w^5 / 120 (1e-17) and rounding (1e-13).
   const Mat6 phi = cw_transition(kW, 1.0);

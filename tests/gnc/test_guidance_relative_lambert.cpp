@@ -1,5 +1,5 @@
 // Relative Lambert guidance (thesis Eq. 2.32-2.40, solved by inverting the CW
-// blocks as the ERRATA asks) against the impulsive maneuvers of §3.1.1.
+// blocks as docs/thesis-corrections.md says) against the impulsive maneuvers of §3.1.1.
 #include <gtest/gtest.h>
 
 #include <algorithm>

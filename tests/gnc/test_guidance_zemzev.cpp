@@ -46,7 +46,7 @@ double vel_err(const Vec6& x, const Vec6& target) {
 
 TEST(ZemZevReference, IsEq215To220WithTheErrataFixOfEq218) {
   // The thesis' reference profile typed out, with Eq. 2.18's gamma_x term
-  // read as gamma_x (4/w sin wt - 3t) (ERRATA). reference_state uses cw.h;
+  // read as gamma_x (4/w sin wt - 3t) (docs/thesis-corrections.md). reference_state uses cw.h;
   // the two must agree while the thrust is on.
   const Vec6 s = state(Vec3(-1200, 40, 700), Vec3(0.4, -0.05, 0.2));
   const Vec3 g(2.0e-4, -1.0e-4, 3.0e-4);

@@ -90,8 +90,8 @@ TEST(OrbitGravity, JacobianMatchesFiniteDifferences) {
     }
     const Mat3 G = gravity_jacobian(r, kEarth);
     EXPECT_LT((G - fd).norm(), 1e-8 * G.norm());
-    // The two-body part is the ERRATA form -mu/r^3 (I - 3 r r' / r^2):
-    // trace zero (Laplace), symmetric.
+    // The two-body part is the corrected form (docs/thesis-corrections.md) -mu/r^3 (I - 3 r r' /
+    // r^2): trace zero (Laplace), symmetric.
     EXPECT_LT(std::abs(G.trace()), 1e-12 * G.norm());
     EXPECT_LT((G - G.transpose()).norm(), 1e-15 * G.norm());
   }

@@ -123,7 +123,7 @@ TEST(RelativeMeasurement, JacobiansMatchFiniteDifferences) {
 }
 
 // The CW equations with a constant acceleration, written out (thesis Eq.
-// 3.32-3.34 with the ERRATA sign on y), for RK4 truth integration.
+// 3.32-3.34 with the corrected sign on y), for RK4 truth integration.
 Vec6 cw_rhs(const Vec6& s, const Vec3& a) {
   Vec6 d;
   d << s.tail<3>(), 2 * kW * s[5] + a.x(), -kW * kW * s[1] + a.y(),

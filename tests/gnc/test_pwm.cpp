@@ -1,5 +1,5 @@
-// Thruster PWM (thesis Eq. 2.76-2.78 with the ERRATA period factor and a
-// strict Eq. 2.78): on-time rules, quantisation and valve patterns.
+// Thruster PWM (thesis Eq. 2.76-2.78 with the corrected period factor (docs/thesis-corrections.md)
+// and a strict Eq. 2.78): on-time rules, quantisation and valve patterns.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,8 +32,8 @@ TEST(PwmOnTime, DutyTimesPeriod) {
   EXPECT_DOUBLE_EQ(pwm_on_time(0.5, 1.0, p), 0.5);
   EXPECT_DOUBLE_EQ(pwm_on_time(-0.3, 1.0, p), 0.3);  // |F_req|: the sign picks the pair
   EXPECT_DOUBLE_EQ(pwm_on_time(2.0, 8.0, p), 0.25);
-  // The ERRATA fix: with a 2 s period a quarter duty is 0.5 s, not the 0.25
-  // the printed Eq. 2.76 (|F| / F_max) gives.
+  // The correction (docs/thesis-corrections.md): with a 2 s period a quarter duty is 0.5 s, not the
+  // 0.25 the printed Eq. 2.76 (|F| / F_max) gives.
   EXPECT_DOUBLE_EQ(pwm_on_time(0.25, 1.0, params(2.0, 0.02, 0.01)), 0.5);
 }
 

@@ -97,7 +97,7 @@ TEST(GravityTest, J2FollowsARotatedPole) {
 }
 
 TEST(GravityTest, TwoBodyJacobianMatchesFiniteDifferences) {
-  // ERRATA form of Eq. 3.29-3.31. Central differences at d = 100 m:
+  // corrected form (docs/thesis-corrections.md) of Eq. 3.29-3.31. Central differences at d = 100 m:
   // truncation |a'''| d^2 / 6 with |a'''| <= 24 mu / r^5: 1e-15 s^-2;
   // roundoff eps |a| / d: 2e-17 s^-2. Tolerance 3e-15 s^-2 against entries
   // of mu / r^3 = 1.2e-6 s^-2.

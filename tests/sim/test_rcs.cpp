@@ -133,7 +133,7 @@ TEST(RcsTest, OffNominalCentreOfMassGivesParasiticTorque) {
   // A pure-force pair acts through the midpoint r = [-2, 0, 0] of its two
   // mounting points. With the centre of mass c elsewhere the pair produces
   // the torque (r - c) x F of its total force F, which the attitude control
-  // must absorb (ERRATA: Y and Z forces become torques when c is off x = -2).
+  // must absorb (docs/thesis-corrections.md: Y and Z forces become torques when c is off x = -2).
   const ThrusterSet set = table_3_16_thrusters(kThrust, kIsp);
   const Vec3 com(-1.4, 0.03, -0.05);
   for (auto names : {valves({"1X", "3X"}), valves({"2X", "4X"}), valves({"2Y", "3Y"}),

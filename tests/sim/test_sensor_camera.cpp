@@ -1,10 +1,9 @@
-// Camera (sim/sensors/camera.h, thesis Eq. 3.97-3.108 with the ERRATA fixes):
-// status by range and field of view (NACQ / ACQ / CAMACQ), the relative
-// Euler angles read from dcm_CT = dcm_CB dcm_BT (Eq. 3.104-3.105) against
-// closed forms, their sign convention, errors linear in range (bias exactly,
-// noise statistically at two ranges in the configured ratio), the phase-angle
-// rotation between the two LVLH frames (Eq. 3.99-3.102), and the 1 Hz /
-// 500 ms schedule.
+// Camera (sim/sensors/camera.h, thesis Eq. 3.97-3.108 with the corrections of
+// docs/thesis-corrections.md): status by range and field of view (NACQ / ACQ / CAMACQ), the
+// relative Euler angles read from dcm_CT = dcm_CB dcm_BT (Eq. 3.104-3.105) against closed forms,
+// their sign convention, errors linear in range (bias exactly, noise statistically at two ranges in
+// the configured ratio), the phase-angle rotation between the two LVLH frames (Eq. 3.99-3.102), and
+// the 1 Hz / 500 ms schedule.
 //
 // Statistical bounds: 5 standard errors (two-sided 5.7e-7 for a correct
 // model): standard deviation sigma / sqrt(2 (N - 1)).
@@ -228,7 +227,7 @@ TEST(CameraTest, BiasStepOnlyWhenActive) {
 }
 
 TEST(CameraTest, LvlhPhaseRotation) {
-  // Eq. 3.99-3.102 (ERRATA: a rotation about y by phi_rel). The chaser a
+  // Eq. 3.99-3.102 (docs/thesis-corrections.md: a rotation about y by phi_rel). The chaser a
   // phase d ahead of the target on the circle of radius r is at
   // (r sin d, 0, r (1 - cos d)) in the target's LVLH frame; its own LVLH z
   // axis points at the Earth's centre (0, 0, r) and its x axis along its

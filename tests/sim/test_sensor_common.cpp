@@ -1,7 +1,7 @@
 // Sensor scheduling, delay line and faults (sim/sensors/common.h,
 // sim/sensors/delay.h); the Gauss-Markov process (thesis Eq. 3.80-3.81,
 // exact discretisation); saturation and quantisation (Eq. 3.83-3.86 with the
-// ERRATA word-length fix).
+// docs/thesis-corrections.md word-length fix).
 //
 // Statistical bounds: every estimate is within 5 standard errors of its true
 // value (the standard error from the estimator's sampling distribution,

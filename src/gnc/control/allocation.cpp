@@ -132,9 +132,9 @@ std::array<double, kThrusterCount> ThrusterAllocator::on_times(const Vec3& force
       const double value = request[axis];
       if (value == 0.0) continue;
       const ThrusterPair& pair = pairs[axis][sign_index(value > 0.0 ? 1 : -1)];
-      // Eq. 2.76 with the ERRATA period factor: both thrusters of the pair
-      // fire for the duty |request| / pair magnitude of the cycle. The
-      // minimum on-time of Eq. 2.77 is the PWM's business, not applied here.
+      // Eq. 2.76 with the corrected period factor (docs/thesis-corrections.md): both thrusters of
+      // the pair fire for the duty |request| / pair magnitude of the cycle. The minimum on-time of
+      // Eq. 2.77 is the PWM's business, not applied here.
       const double t = period_s * std::abs(value) / pair.magnitude;
       t_on[pair.first] += t;
       t_on[pair.second] += t;

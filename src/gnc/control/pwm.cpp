@@ -1,5 +1,6 @@
 // Thruster pulse-width modulation (thesis Eq. 2.76-2.78, with two fixes: the
-// ERRATA's period factor in Eq. 2.76, and a strict "<" in Eq. 2.78).
+// the corrected period factor (docs/thesis-corrections.md) in Eq. 2.76, and a strict "<" in
+// Eq. 2.78).
 #include "gnc/control/pwm.h"
 
 #include <algorithm>
@@ -33,8 +34,8 @@ double pwm_on_time(double requested, double maximum, const PwmParams& params) {
   if (!std::isfinite(maximum) || !(maximum > 0.0))
     throw RuntimeError("pwm_on_time: maximum must be finite and > 0");
   if (!std::isfinite(requested)) throw RuntimeError("pwm_on_time: request must be finite");
-  // Eq. 2.76 with the ERRATA fix: the duty |F_req| / F_max is a fraction of
-  // the modulation period, so the on-time is that fraction times the period.
+  // Eq. 2.76 with the correction (docs/thesis-corrections.md): the duty |F_req| / F_max is a
+  // fraction of the modulation period, so the on-time is that fraction times the period.
   return clip_on_time(params.period_s * std::abs(requested) / maximum, params);
 }
 

@@ -1,5 +1,5 @@
 // Pulse-width modulation of the on/off thrusters (thesis Eq. 2.76-2.78, with
-// the ERRATA fix t_on = Dt_mod |F_req| / F_max). Each modulation cycle of
+// the correction t_on = Dt_mod |F_req| / F_max). Each modulation cycle of
 // length period_s starts at a multiple of the period; the on-time of each
 // thruster is clipped to [min_on_s, period_s] (below min_on_s: off), then
 // quantised to whole base steps, and the valve is open for the first n steps

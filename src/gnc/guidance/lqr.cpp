@@ -9,8 +9,9 @@ Mat6 cw_state_matrix(double w) {
   a(0, 3) = 1.0;
   a(1, 4) = 1.0;
   a(2, 5) = 1.0;
-  a(3, 5) = 2.0 * w;      // x'' =  2 w z'
-  a(4, 1) = -w * w;       // y'' = -w^2 y (the thesis prints +w^2: ERRATA, Eq. 2.28 row 5)
+  a(3, 5) = 2.0 * w;  // x'' =  2 w z'
+  a(4, 1) =
+      -w * w;  // y'' = -w^2 y (the thesis prints +w^2: docs/thesis-corrections.md, Eq. 2.28 row 5)
   a(5, 2) = 3.0 * w * w;  // z'' =  3 w^2 z - 2 w x'
   a(5, 3) = -2.0 * w;
   return a;

@@ -11,7 +11,7 @@
 namespace rvd {
 
 // State matrix of the CW equations, x' = A x + B a with B = [0; I]: the
-// thesis' Eq. 2.28 with row 5 corrected to y'' = -w^2 y (ERRATA).
+// thesis' Eq. 2.28 with row 5 corrected to y'' = -w^2 y (docs/thesis-corrections.md).
 Mat6 cw_state_matrix(double w);
 
 struct LqrGuidanceParams {

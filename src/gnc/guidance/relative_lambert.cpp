@@ -67,7 +67,7 @@ double out_of_plane_departure(double w_phi_rv, double rhs, double w, double t,
 RelativeLambertSolution relative_lambert(const Vec6& x0, const Vec3& r_f, double w, double t,
                                          const RelativeLambertParams& p) {
   if (!(t > 0.0)) throw RuntimeError("relative Lambert: transfer time must be > 0");
-  // Eq. 2.32-2.34 are this inversion written out by hand; the ERRATA lists
+  // Eq. 2.32-2.34 are this inversion written out by hand; docs/thesis-corrections.md lists
   // misplaced terms in them, so the blocks of the transition matrix (the same
   // closed forms as Eq. 2.15-2.20 without gamma) are inverted instead.
   const Mat6 phi = cw_transition(w, t);

@@ -1,6 +1,6 @@
 // Relative Lambert guidance: the CW two-point boundary-value problem (thesis
 // §2.2.2, Eq. 2.32-2.40), solved by inverting the CW transition blocks rather
-// than with the printed closed forms (ERRATA, Eq. 2.32-2.34). See
+// than with the printed closed forms (docs/thesis-corrections.md, Eq. 2.32-2.34). See
 // docs/guidance.md.
 #pragma once
 

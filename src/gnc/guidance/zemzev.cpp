@@ -16,7 +16,7 @@ Vec3 saturate(const Vec3& a, double limit) {
 // The thesis writes the reference out as Eq. 2.15-2.20. Those are the same
 // closed forms as cw_transition (free motion) plus cw_step_response (constant
 // acceleration) of common/cw.h, so they are not written again here. Two
-// details: cw.h carries the ERRATA fix of Eq. 2.18 (the gamma_x term of x' is
+// details: cw.h carries the correction of Eq. 2.18 (the gamma_x term of x' is
 // gamma_x (4/w sin wt - 3t), not 4/w sin(wt - 3t)); and the thrust is cut at
 // the end of the leg (a pulse over [0, duration]) so that a reference read
 // T_pred beyond the end of the leg stays on the final waypoint instead of

@@ -32,7 +32,7 @@ Vec3 gravity_accel_pole_frame(const Vec3& r, const EarthGravity& g) {
   return -g.mu_m3_s2 / r3 * r + a_j2;
 }
 
-// Two-body: -mu/r^3 (I - 3 r r' / r^2) (ERRATA; thesis Eq. 3.29-3.31 lack the
+// Two-body: -mu/r^3 (I - 3 r r' / r^2) (docs/thesis-corrections.md; thesis Eq. 3.29-3.31 lack the
 // 3 and a sign). J2: with a_i = k r_i c_i, k = -(3/2) J2 mu Re^2 / r^5,
 // s = z^2 / r^2, c = (1 - 5s, 1 - 5s, 3 - 5s):
 //   dk/dr_j = -5 k r_j / r^2,  ds/dr_j = 2 (z delta_jz - s r_j) / r^2

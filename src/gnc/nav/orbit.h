@@ -6,10 +6,11 @@
 //
 // The gravity model is written here rather than taken from the simulator:
 // the flight software must not depend on sim code. J2 acceleration (the
-// ERRATA form; thesis Eq. 3.45 is wrong), ECI, z along the Earth's axis:
+// corrected form (docs/thesis-corrections.md); thesis Eq. 3.45 is wrong), ECI, z along the Earth's
+// axis:
 //   a_J2 = -(3/2) J2 mu Re^2 / r^5 [x (1 - 5 z^2/r^2), y (1 - 5 z^2/r^2),
 //                                    z (3 - 5 z^2/r^2)]
-// and the two-body Jacobian (ERRATA for thesis Eq. 3.29-3.31)
+// and the two-body Jacobian (docs/thesis-corrections.md for thesis Eq. 3.29-3.31)
 //   d a_i / d r_j = -mu/r^3 (delta_ij - 3 r_i r_j / r^2).
 #pragma once
 

@@ -9,7 +9,7 @@
 //
 // Rotation sequence 3-2-1 (yaw, then pitch, then roll), the thesis' body-
 // to-LVLH convention (§3.3.1, Eq. 3.23-3.24 with the pitch matrix of the
-// ERRATA):
+// docs/thesis-corrections.md):
 //   dcm_TH = dcm_x(phi) dcm_y(theta) dcm_z(psi)    (passive, rotation.h)
 //   q_HT   = q_z(psi) (x) q_y(theta) (x) q_x(phi)  (q_a(a) = [cos a/2, sin a/2 e_a])
 // Rate of the target frame T relative to H, in T axes, from the Euler rates

@@ -1,4 +1,4 @@
-// Aerodynamic drag on one vehicle from its own inertial state (ERRATA fix of
+// Aerodynamic drag on one vehicle from its own inertial state (the correction of
 // thesis Eq. 3.42 and §3.2.1, where drag acts on the chaser only, along LVLH
 // x, with the orbital speed):
 //

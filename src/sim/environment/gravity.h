@@ -4,7 +4,7 @@
 //       - (3/2) J2 mu Re^2 / r^5 [ (1 - 5 z^2/r^2) r + 2 z k ]
 //
 // with z = r . k and k the Earth's rotation axis (unit, ECI). With k = N's z
-// axis this is ERRATA's component form
+// axis this is the corrected component form (docs/thesis-corrections.md)
 //   -(3/2) J2 mu Re^2 / r^5 [x(1 - 5z^2/r^2), y(1 - 5z^2/r^2), z(3 - 5z^2/r^2)],
 // the gradient of U = -(mu/r)(J2/2)(Re/r)^2 (3 sin^2(lat) - 1) (a = +grad U;
 // Vallado, Fundamentals of Astrodynamics, 4th ed., §8.6.1). It replaces the
@@ -47,7 +47,7 @@ Vec3 j2_acceleration(const Vec3& r_N, const GravityParams& p);
 Vec3 gravity_acceleration(const Vec3& r_N, const GravityParams& p);
 
 // Jacobian d a_i / d r_j of the two-body field (the gravity-gradient matrix
-// of thesis Eq. 3.29-3.31 as corrected in ERRATA):
+// of thesis Eq. 3.29-3.31 as corrected in docs/thesis-corrections.md):
 //   -mu / r^3 (I - 3 r r^T / r^2).
 // Symmetric and traceless (the field is a gradient and satisfies Laplace).
 Mat3 two_body_gravity_jacobian(const Vec3& r_N, double mu_m3_s2);

@@ -6,7 +6,7 @@
 // - Eclipse: cylindrical shadow from the actual Sun direction, and the
 //   thesis' orbit-phase rule (Eq. 3.49-3.50).
 // - Thesis solar torque (Eq. 3.47-3.48): a uniform random torque of fixed
-//   scale p A l, kept as the thesis option (ERRATA: the Sun is not really
+//   scale p A l, kept as the thesis option (docs/thesis-corrections.md: the Sun is not really
 //   fixed along X_ECI).
 // - Physical solar radiation pressure: cannonball and flat-plate models
 //   (Montenbruck & Gill, Satellite Orbits, 2000, §3.4), torque about the

@@ -83,7 +83,8 @@ CameraMessage camera_measure(const CameraParams& p, const CameraState& s, const 
   m.azimuth_rad = wrap_pi(m.azimuth_rad);
   if (t.range_m > p.max_attitude_range_m) return m;
 
-  // Eq. 3.104 and 3.105 (ERRATA: from the target's attitude in the camera frame).
+  // Eq. 3.104 and 3.105 (docs/thesis-corrections.md: from the target's attitude in the camera
+  // frame).
   const Mat3 dcm_CT = dcm_from_quat(p.q_CB) * dcm_from_quat(truth.q_BT);
   const Vec3 e = euler321_from_dcm(dcm_CT);  // common/rotation.h
   const AttitudeAngles a{e.x(), e.y(), e.z()};

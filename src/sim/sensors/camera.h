@@ -8,7 +8,7 @@
 // through the LVLH frames with lvlh_phase_angle / dcm_chaser_lvlh_target_lvlh
 // below). Then
 //   dcm_CT = dcm_CB dcm_BT                                  (Eq. 3.104)
-// and the angles are read from dcm_CT (ERRATA Eq. 3.105: the thesis reads
+// and the angles are read from dcm_CT (docs/thesis-corrections.md Eq. 3.105: the thesis reads
 // them from the constant mounting matrix DCM_CAM,B):
 //   yaw = atan2(D12, D11), pitch = asin(-D13), roll = atan2(D23, D33)
 // i.e. dcm_CT = R_x(roll) R_y(pitch) R_z(yaw) with the passive elementary
@@ -59,7 +59,7 @@ CameraMessage camera_measure(const CameraParams& p, const CameraState& s, const 
 // they differ by 1e-9 rad at 300 m).
 double lvlh_phase_angle(const Vec3& r_H_m, double hill_radius_m);
 
-// Chaser LVLH <- target LVLH (Eq. 3.99, ERRATA: a rotation about y by
+// Chaser LVLH <- target LVLH (Eq. 3.99, docs/thesis-corrections.md: a rotation about y by
 // phi_rel = phi_trg - phi_chs, Eq. 3.100; identity at phi_rel = 0). The
 // chaser's LVLH frame is the target's turned about the orbit normal (-y) by
 // phi_chs - phi_trg, i.e. about +y by phi_rel: dcm_axis_y(phi_rel).

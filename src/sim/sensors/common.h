@@ -6,7 +6,8 @@
 //  - the first-order Gauss-Markov process of the bias instability
 //    (Eq. 3.80-3.81), discretised exactly;
 //  - saturation and quantisation of a digital output (Eq. 3.83-3.86 with the
-//    ERRATA fix: the word length is a parameter, LSB = full_scale / 2^(bits-1));
+//    correction (docs/thesis-corrections.md): the word length is a parameter, LSB = full_scale /
+//    2^(bits-1));
 //  - small helpers: errors that scale linearly with range, the exact
 //    rotation of a rotation vector.
 //

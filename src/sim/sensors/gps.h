@@ -1,5 +1,5 @@
 // GPS receiver (thesis §3.3.5 "Global Positioning System", Eq. 3.67-3.71;
-// inputs and outputs of Table 3.12 as corrected in ERRATA). The receiver
+// inputs and outputs of Table 3.12 as corrected in docs/thesis-corrections.md). The receiver
 // reports its ECEF position and velocity with Gaussian errors and GPS time
 // with a Gaussian timing error. The ECI -> ECEF rotation and the Earth rate
 // come from the caller (the frames module), so this model has no Earth model
