@@ -17,7 +17,7 @@
 
 namespace rvd {
 
-// GPS receiver (Table 3.12 as corrected in ERRATA: the GPS table). Frame E is
+// GPS receiver (Table 3.12 as corrected in docs/thesis-corrections.md: the GPS table). Frame E is
 // the Earth-centred Earth-fixed frame.
 struct GpsMessage {
   SensorStatus status = SensorStatus::kNop;
@@ -58,7 +58,7 @@ struct RangeBearingMessage {
   double elevation_rad = 0.0;
 };
 
-// Camera (Table 3.15, roll in rad as in ERRATA): line of sight as above
+// Camera (Table 3.15, roll in rad as in docs/thesis-corrections.md): line of sight as above
 // (valid in ACQ and CAMACQ) and the 3-2-1 Euler angles of the camera frame
 // relative to the target frame, read from dcm_CT (valid in CAMACQ only).
 struct CameraMessage {
